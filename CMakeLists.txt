@@ -1,0 +1,66 @@
+# fdas: fictitious domain / active strain FSI on deal.II.
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4.0 QUIET HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+if(NOT ${deal.II_FOUND})
+  message(FATAL_ERROR
+    "\n*** deal.II >= 9.4 was not found. On Debian 12 run scripts/install-dependencies"
+    " (it installs libdeal.ii-dev), or pass -DDEAL_II_DIR=/path/to/deal.II.\n")
+endif()
+
+# Check every deal.II feature fdas relies on and list all missing ones at once.
+set(_fdas_missing "")
+foreach(_feature MPI TRILINOS P4EST UMFPACK)
+  if(NOT DEAL_II_WITH_${_feature})
+    list(APPEND _fdas_missing "DEAL_II_WITH_${_feature}")
+  endif()
+endforeach()
+if(NOT DEAL_II_TRILINOS_WITH_SACADO)
+  list(APPEND _fdas_missing "DEAL_II_TRILINOS_WITH_SACADO")
+endif()
+if(_fdas_missing)
+  message(FATAL_ERROR
+    "\n*** The deal.II found at ${DEAL_II_PATH} lacks features fdas needs:\n"
+    "***   ${_fdas_missing}\n"
+    "*** Use Debian's libdeal.ii-dev (scripts/install-dependencies) or rebuild deal.II with them.\n")
+endif()
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug or Release" FORCE)
+endif()
+
+deal_ii_initialize_cached_variables()
+project(fdas CXX)
+
+find_path(FFTW_INCLUDE_DIR fftw3.h)
+find_library(FFTW_LIBRARY fftw3)
+find_library(FFTW_MPI_LIBRARY fftw3_mpi)
+find_library(FFTW_THREADS_LIBRARY fftw3_threads)
+if(NOT FFTW_INCLUDE_DIR OR NOT FFTW_LIBRARY OR NOT FFTW_MPI_LIBRARY)
+  message(FATAL_ERROR
+    "\n*** FFTW 3 with its MPI part was not found (fftw3.h, libfftw3, libfftw3_mpi).\n"
+    "*** On Debian 12: scripts/install-dependencies (libfftw3-dev libfftw3-mpi-dev).\n")
+endif()
+
+# Sources are collected by area; a new plugin is one new .cc file, found on the next cmake run.
+file(GLOB_RECURSE FDAS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
+list(REMOVE_ITEM FDAS_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
+
+# A shared library: self-registering plugins would be dropped from a static archive.
+add_library(fdas_lib SHARED ${FDAS_SOURCES})
+set_target_properties(fdas_lib PROPERTIES OUTPUT_NAME fdas)
+target_include_directories(fdas_lib PUBLIC ${CMAKE_SOURCE_DIR}/include ${FFTW_INCLUDE_DIR})
+deal_ii_setup_target(fdas_lib)
+target_link_libraries(fdas_lib ${FFTW_MPI_LIBRARY} ${FFTW_LIBRARY})
+if(FFTW_THREADS_LIBRARY)
+  target_link_libraries(fdas_lib ${FFTW_THREADS_LIBRARY})
+endif()
+
+add_executable(fdas ${CMAKE_SOURCE_DIR}/source/main.cc)
+deal_ii_setup_target(fdas)
+target_link_libraries(fdas fdas_lib)
+target_compile_definitions(fdas_lib PUBLIC FDAS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(benchmarks)

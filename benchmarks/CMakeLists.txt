@@ -1,0 +1,8 @@
+# Benchmark drivers (not part of ctest); run by the scripts in this folder.
+file(GLOB _bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+foreach(_src ${_bench_sources})
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(${_name} EXCLUDE_FROM_ALL ${_src})
+  deal_ii_setup_target(${_name})
+  target_link_libraries(${_name} fdas_lib)
+endforeach()

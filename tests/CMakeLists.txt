@@ -1,0 +1,7 @@
+# deal.II pickup tests: NAME.cc (own main, links fdas) or NAME.prm (runs fdas),
+# each compared with NAME.output by numdiff.
+set(TEST_LIBRARIES fdas_lib)
+set(TEST_TARGET fdas)
+set(TEST_TIME_LIMIT 600)
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+deal_ii_pickup_tests()
