@@ -1,0 +1,116 @@
+#ifndef fdas_core_simulator_h
+#define fdas_core_simulator_h
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/base/timer.h>
+
+#include <fdas/postprocess/interface.h>
+#include <fdas/postprocess/statistics.h>
+#include <fdas/solid/solid_body.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fdas
+{
+  /**
+   * Reads a scene, builds only the components it enables, runs the time
+   * loop and the requested postprocessors.
+   */
+  template <int dim>
+  class Simulator
+  {
+  public:
+    /// Parses everything (user mistakes throw InputError before any work).
+    Simulator(MPI_Comm comm, dealii::ParameterHandler &prm);
+
+    /// Declares every parameter of a scene (dimension independent).
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /// Builds the components, then runs the time loop.
+    void
+    run();
+
+    /// The solid (null if the scene has none).
+    const Solid::SolidBody<dim> *
+    solid() const
+    {
+      return solid_body.get();
+    }
+    /// Current time.
+    double
+    time() const
+    {
+      return current_time;
+    }
+    /// Current step number.
+    unsigned int
+    step() const
+    {
+      return current_step;
+    }
+    /// The time step.
+    double
+    time_step() const
+    {
+      return dt;
+    }
+    /// True during the postprocessing of the last step.
+    bool
+    is_last_step() const
+    {
+      return last_step;
+    }
+    /// Where all files go.
+    const std::string &
+    output_directory() const
+    {
+      return output_dir;
+    }
+    /// Rank 0's terminal stream (silent in quiet mode).
+    const dealii::ConditionalOStream &
+    terminal() const
+    {
+      return pcout;
+    }
+    /// The communicator.
+    MPI_Comm
+    communicator() const
+    {
+      return mpi_communicator;
+    }
+    /// True if this rank writes files.
+    bool
+    is_root() const
+    {
+      return dealii::Utilities::MPI::this_mpi_process(mpi_communicator) == 0;
+    }
+
+  private:
+    void
+    postprocess();
+
+    MPI_Comm                   mpi_communicator;
+    dealii::ConditionalOStream pcout;
+    dealii::ConditionalOStream result_out;
+    double                     end_time = 1, dt = 1e-3;
+    std::string                output_dir;
+    unsigned int               statistics_interval = 1, terminal_interval = 1;
+    bool                       quiet = false;
+    dealii::Tensor<1, dim>     gravity;
+    std::unique_ptr<Solid::SolidBody<dim>>                       solid_body;
+    std::vector<std::string>                                     postprocessor_names;
+    std::vector<std::unique_ptr<Postprocess::Interface<dim>>>    postprocessors;
+    Postprocess::Statistics                                      statistics;
+    double                                                       current_time = 0;
+    unsigned int                                                 current_step = 0;
+    bool                                                         last_step    = false;
+    dealii::TimerOutput                                          timer;
+  };
+} // namespace fdas
+
+#endif

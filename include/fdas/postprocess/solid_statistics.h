@@ -1,0 +1,36 @@
+#ifndef fdas_postprocess_solid_statistics_h
+#define fdas_postprocess_solid_statistics_h
+
+#include <fdas/postprocess/interface.h>
+
+namespace fdas
+{
+  namespace Postprocess
+  {
+    /**
+     * Energies (the paper's strain energy E, the stored elastic energy,
+     * kinetic energy), centre of mass and its velocity, smallest det F,
+     * Newton iterations. Also the run's guard: a NaN or an energy beyond
+     * the stated bound stops the run with a diagnosis.
+     */
+    template <int dim>
+    class SolidStatistics : public Interface<dim>
+    {
+    public:
+      /// Declares "Maximum energy".
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+
+      void
+      execute(const Simulator<dim> &simulator, Statistics &statistics) override;
+
+    private:
+      double max_energy = 1e30;
+    };
+  } // namespace Postprocess
+} // namespace fdas
+
+#endif

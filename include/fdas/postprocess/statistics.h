@@ -1,0 +1,64 @@
+#ifndef fdas_postprocess_statistics_h
+#define fdas_postprocess_statistics_h
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace fdas
+{
+  namespace Postprocess
+  {
+    /**
+     * The statistics table: one row per statistics step, named columns
+     * (with units in the name, e.g. "time", "u_y(A)"). Written as a
+     * whitespace-separated text file with a commented header that plotting
+     * scripts and tests read.
+     */
+    class Statistics
+    {
+    public:
+      /// Sets @p column in the current row (creating the column on first use).
+      void
+      add_value(const std::string &column, const double value);
+
+      /// Closes the current row.
+      void
+      end_row();
+
+      /// Number of complete rows.
+      std::size_t
+      n_rows() const
+      {
+        return rows.size();
+      }
+
+      /// All values of @p column (NaN where a row lacks it); empty if unknown.
+      std::vector<double>
+      column(const std::string &name) const;
+
+      /// True if the column exists.
+      bool
+      has_column(const std::string &name) const;
+
+      /// Column names in order of creation.
+      const std::vector<std::string> &
+      column_names() const
+      {
+        return names;
+      }
+
+      /// Writes the whole table to @p filename.
+      void
+      write(const std::string &filename) const;
+
+    private:
+      std::vector<std::string>           names;
+      std::map<std::string, std::size_t> index;
+      std::vector<std::vector<double>>   rows;
+      std::vector<double>                current;
+    };
+  } // namespace Postprocess
+} // namespace fdas
+
+#endif

@@ -1,0 +1,168 @@
+#include <deal.II/base/utilities.h>
+
+#include <fdas/core/input_error.h>
+#include <fdas/core/simulator.h>
+#include <fdas/postprocess/reference_comparison.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace fdas
+{
+  namespace Postprocess
+  {
+    template <int dim>
+    void
+    ReferenceComparison<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.declare_entry(
+        "Quantities",
+        "",
+        dealii::Patterns::Anything(),
+        "Entries 'COLUMN OPERATION REFERENCE' separated by ';'. COLUMN is a "
+        "statistics column (e.g. u_y(A)), OPERATION one of final, mean, "
+        "amplitude, frequency, max, min; REFERENCE a number or 'none'. "
+        "mean and amplitude are (max + min)/2 and (max - min)/2 over the last "
+        "full period, frequency counts upward crossings of the mean.");
+      prm.declare_entry("Analysis start time",
+                        "0",
+                        dealii::Patterns::Double(0),
+                        "Only statistics rows at or after this time enter mean, "
+                        "amplitude, frequency, max and min.");
+    }
+
+    template <int dim>
+    void
+    ReferenceComparison<dim>::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      const std::string path = "Postprocess/reference comparison/Quantities";
+      for (const auto &entry :
+           dealii::Utilities::split_string_list(prm.get("Quantities"), ';'))
+        {
+          std::istringstream  in(entry);
+          Quantity            q;
+          std::string         ref;
+          in >> q.column >> q.operation >> ref;
+          const std::vector<std::string> ops = {"final", "mean", "amplitude",
+                                                "frequency", "max", "min"};
+          if (q.column.empty() || ref.empty() ||
+              std::find(ops.begin(), ops.end(), q.operation) == ops.end())
+            throw InputError(path,
+                             "entry '" + entry +
+                               "' is not 'COLUMN OPERATION REFERENCE' with OPERATION "
+                               "in final|mean|amplitude|frequency|max|min");
+          if (ref != "none")
+            {
+              try
+                {
+                  q.reference = std::stod(ref);
+                }
+              catch (...)
+                {
+                  throw InputError(path, "reference '" + ref + "' is not a number or 'none'");
+                }
+            }
+          quantities.push_back(q);
+        }
+      if (quantities.empty())
+        throw InputError(path, "is empty; list at least one quantity or remove "
+                               "'reference comparison' from the postprocessors");
+      start_time = prm.get_double("Analysis start time");
+    }
+
+    template <int dim>
+    std::vector<double>
+    ReferenceComparison<dim>::periodic_analysis(const std::vector<double> &t,
+                                                const std::vector<double> &y,
+                                                const double               t0)
+    {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      std::vector<double> ts, ys;
+      for (std::size_t i = 0; i < t.size(); ++i)
+        if (t[i] >= t0 - 1e-12)
+          {
+            ts.push_back(t[i]);
+            ys.push_back(y[i]);
+          }
+      if (ts.size() < 3)
+        return {nan, nan, nan};
+      const auto [mn, mx] = std::minmax_element(ys.begin(), ys.end());
+      const double mid    = 0.5 * (*mn + *mx);
+      std::vector<double>      crossings;
+      std::vector<std::size_t> crossing_index;
+      for (std::size_t i = 1; i < ts.size(); ++i)
+        if (ys[i - 1] < mid && ys[i] >= mid)
+          {
+            crossings.push_back(ts[i - 1] + (mid - ys[i - 1]) / (ys[i] - ys[i - 1]) *
+                                              (ts[i] - ts[i - 1]));
+            crossing_index.push_back(i);
+          }
+      if (crossings.size() < 2)
+        return {nan, nan, nan};
+      const double frequency =
+        (crossings.size() - 1) / (crossings.back() - crossings.front());
+      // Extremes over the last full period.
+      const std::size_t a = crossing_index[crossing_index.size() - 2];
+      const std::size_t b = crossing_index.back();
+      const auto [lo, hi] = std::minmax_element(ys.begin() + a - 1, ys.begin() + b + 1);
+      return {0.5 * (*hi + *lo), 0.5 * (*hi - *lo), frequency};
+    }
+
+    template <int dim>
+    void
+    ReferenceComparison<dim>::finalize(const Simulator<dim> &,
+                                       const Statistics &stats,
+                                       std::ostream     &out)
+    {
+      const std::vector<double> t = stats.column("time");
+      for (const auto &q : quantities)
+        {
+          if (!stats.has_column(q.column))
+            {
+              std::string available;
+              for (const auto &n : stats.column_names())
+                available += (available.empty() ? "" : ", ") + n;
+              throw InputError("Postprocess/reference comparison/Quantities",
+                               "no statistics column '" + q.column +
+                                 "'; available: " + available);
+            }
+          const std::vector<double> y = stats.column(q.column);
+          double                    value;
+          if (q.operation == "final")
+            value = y.back();
+          else if (q.operation == "max" || q.operation == "min")
+            {
+              value = (q.operation == "max" ? -1 : 1) * std::numeric_limits<double>::max();
+              for (std::size_t i = 0; i < y.size(); ++i)
+                if (t[i] >= start_time - 1e-12)
+                  value = (q.operation == "max" ? std::max(value, y[i]) : std::min(value, y[i]));
+            }
+          else
+            {
+              const auto p = periodic_analysis(t, y, start_time);
+              value = (q.operation == "mean" ? p[0] : q.operation == "amplitude" ? p[1] : p[2]);
+            }
+          std::ostringstream line;
+          line << std::setprecision(6) << "result: " << q.column << ' ' << q.operation
+               << " = " << value << " reference = ";
+          if (q.reference)
+            line << *q.reference << " relative_error = "
+                 << std::abs(value - *q.reference) / std::abs(*q.reference);
+          else
+            line << "none relative_error = none";
+          out << line.str() << '\n';
+        }
+    }
+
+    template class ReferenceComparison<2>;
+    template class ReferenceComparison<3>;
+  } // namespace Postprocess
+} // namespace fdas
+
+FDAS_REGISTER_POSTPROCESSOR(fdas::Postprocess::ReferenceComparison,
+                            "reference comparison",
+                            "benchmark 'result:' lines: final value, mean, amplitude, "
+                            "frequency of statistics columns against reference values")

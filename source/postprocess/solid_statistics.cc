@@ -1,0 +1,69 @@
+#include <fdas/core/input_error.h>
+#include <fdas/core/simulator.h>
+#include <fdas/postprocess/solid_statistics.h>
+
+#include <cmath>
+
+namespace fdas
+{
+  namespace Postprocess
+  {
+    template <int dim>
+    void
+    SolidStatistics<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.declare_entry("Maximum energy",
+                        "1e30",
+                        dealii::Patterns::Double(0),
+                        "Stop with a diagnosis if the elastic or kinetic energy "
+                        "exceeds this value (a diverging run).");
+    }
+
+    template <int dim>
+    void
+    SolidStatistics<dim>::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      max_energy = prm.get_double("Maximum energy");
+    }
+
+    template <int dim>
+    void
+    SolidStatistics<dim>::execute(const Simulator<dim> &sim, Statistics &stats)
+    {
+      const auto *solid = sim.solid();
+      if (solid == nullptr)
+        return;
+      const Solid::Diagnostics d = solid->compute_diagnostics(sim.time());
+      stats.add_value("strain_energy", d.strain_energy);
+      stats.add_value("elastic_energy", d.elastic_energy);
+      stats.add_value("kinetic_energy", d.kinetic_energy);
+      const char *axes[] = {"x", "y", "z"};
+      for (unsigned int c = 0; c < dim; ++c)
+        stats.add_value(std::string("com_") + axes[c], d.center_of_mass[c]);
+      for (unsigned int c = 0; c < dim; ++c)
+        stats.add_value(std::string("com_velocity_") + axes[c], d.com_velocity[c]);
+      stats.add_value("min_det_F", d.min_J);
+      stats.add_value("newton_iterations", solid->last_newton_iterations());
+
+      for (const auto &[name, value] : {std::make_pair("elastic energy", d.elastic_energy),
+                                        std::make_pair("kinetic energy", d.kinetic_energy)})
+        if (!std::isfinite(value) || value > max_energy)
+          throw NumericalError(sim.step(),
+                               sim.time(),
+                               std::string("the solid's ") + name + " is " +
+                                 std::to_string(value) +
+                                 " (bound 'Maximum energy' = " +
+                                 std::to_string(max_energy) +
+                                 "): the run diverges. Reduce 'Time step' or use "
+                                 "'Solid/Time integrator = implicit'.");
+    }
+
+    template class SolidStatistics<2>;
+    template class SolidStatistics<3>;
+  } // namespace Postprocess
+} // namespace fdas
+
+FDAS_REGISTER_POSTPROCESSOR(fdas::Postprocess::SolidStatistics,
+                            "solid statistics",
+                            "energies, centre of mass and its velocity, min det F, "
+                            "Newton iterations; stops a diverging run")

@@ -1,0 +1,61 @@
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/base/utilities.h>
+
+#include <fdas/core/simulator.h>
+#include <fdas/postprocess/visualization.h>
+
+#include <fstream>
+
+namespace fdas
+{
+  namespace Postprocess
+  {
+    template <int dim>
+    void
+    Visualization<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.declare_entry("Interval",
+                        "0.1",
+                        dealii::Patterns::Double(0),
+                        "Write ParaView files every this much time (0: every "
+                        "statistics step). The first and the last state are always written.");
+    }
+
+    template <int dim>
+    void
+    Visualization<dim>::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      interval = prm.get_double("Interval");
+    }
+
+    template <int dim>
+    void
+    Visualization<dim>::execute(const Simulator<dim> &sim, Statistics &)
+    {
+      const double eps  = 1e-9 * sim.time_step();
+      if (sim.time() + eps < next_time && !sim.is_last_step())
+        return;
+      next_time = sim.time() + interval;
+      if (sim.solid() != nullptr)
+        {
+          sim.solid()->write_output(sim.output_directory(), index, sim.time());
+          records.emplace_back(sim.time(),
+                               "solid_" + dealii::Utilities::int_to_string(index, 5) +
+                                 ".pvtu");
+          if (sim.is_root())
+            {
+              std::ofstream pvd(sim.output_directory() + "/solid.pvd");
+              dealii::DataOutBase::write_pvd_record(pvd, records);
+            }
+        }
+      ++index;
+    }
+
+    template class Visualization<2>;
+    template class Visualization<3>;
+  } // namespace Postprocess
+} // namespace fdas
+
+FDAS_REGISTER_POSTPROCESSOR(fdas::Postprocess::Visualization,
+                            "visualization",
+                            "ParaView files (solid.pvd) of the deformed solid")

@@ -1,0 +1,878 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q_eulerian.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <fdas/core/input_error.h>
+#include <fdas/solid/solid_body.h>
+
+#include <cmath>
+#include <limits>
+
+namespace fdas
+{
+  namespace Solid
+  {
+    using namespace dealii;
+
+    template <int dim>
+    SolidBody<dim>::SolidBody(MPI_Comm comm, const ConditionalOStream &pcout)
+      : mpi_communicator(comm)
+      , pcout(pcout)
+      , triangulation(comm)
+      , fe(FE_Q<dim>(1), dim)
+      , dof_handler(triangulation)
+      , mapping(1)
+    {}
+
+    template <int dim>
+    void
+    SolidBody<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solid");
+      {
+        prm.declare_entry(
+          "Time integrator",
+          "implicit",
+          Patterns::Selection("quasi-static|implicit|newmark"),
+          "quasi-static: equilibrium at each time (no inertia); implicit: the "
+          "seed paper's scheme (backward difference of the inertia, first "
+          "order, numerically damped); newmark: average acceleration "
+          "(second order, energy conserving, for undamped dynamics).");
+        prm.declare_entry("Density ratio",
+                          "1",
+                          Patterns::Double(0),
+                          "rho_r = rho_s / rho_f (or the solid density in "
+                          "solid-only scenes).");
+        prm.declare_entry("Clamped boundary ids",
+                          "",
+                          Patterns::List(Patterns::Integer(0, 255), 0),
+                          "Boundary ids whose displacement is held at zero "
+                          "(see the geometry's boundary ids).");
+        prm.declare_entry(
+          "Pin rigid body modes",
+          "false",
+          Patterns::Bool(),
+          "Remove rigid translations and rotations of a free body by "
+          "statically determinate point supports (one vertex fixed, rotations "
+          "blocked at one or two more vertices), which add no stress. Needed for "
+          "quasi-static solves without clamped boundaries.");
+
+        prm.enter_subsection("Geometry");
+        prm.declare_entry("Model name",
+                          "box",
+                          PluginRegistry<Geometry::Interface<dim>>::selection(),
+                          PluginRegistry<Geometry::Interface<dim>>::documentation(
+                            "solid geometry"));
+        PluginRegistry<Geometry::Interface<dim>>::declare_parameters(prm);
+        prm.leave_subsection();
+
+        prm.enter_subsection("Material model");
+        prm.declare_entry(
+          "Model name",
+          "neo-Hookean",
+          PluginRegistry<MaterialModel::Interface<dim>>::selection(),
+          PluginRegistry<MaterialModel::Interface<dim>>::documentation(
+            "strain-energy law (of the elastic part Fe = F Fa^-1)"));
+        PluginRegistry<MaterialModel::Interface<dim>>::declare_parameters(prm);
+        prm.leave_subsection();
+
+        prm.enter_subsection("Actuation");
+        Actuation::ActiveStrain<dim>::declare_parameters(prm);
+        prm.leave_subsection();
+
+        prm.enter_subsection("Solver");
+        prm.declare_entry("Newton relative tolerance",
+                          "1e-10",
+                          Patterns::Double(0),
+                          "Newton stops when the residual norm falls below this "
+                          "fraction of the step's first residual norm.");
+        prm.declare_entry("Newton absolute tolerance",
+                          "1e-12",
+                          Patterns::Double(0),
+                          "... or below this absolute value.");
+        prm.declare_entry("Newton maximum iterations",
+                          "25",
+                          Patterns::Integer(1),
+                          "A step that needs more stops the run with a diagnosis.");
+        prm.declare_entry("Line search",
+                          "true",
+                          Patterns::Bool(),
+                          "Backtracking on the residual norm (halving up to 12 "
+                          "times); also rejects steps that invert an element.");
+        prm.declare_entry("Linear solver",
+                          "direct",
+                          Patterns::Selection("direct|cg-amg"),
+                          "direct: Trilinos Amesos (KLU); cg-amg: conjugate "
+                          "gradients with Trilinos ML algebraic multigrid (for "
+                          "large meshes; needs a positive definite tangent).");
+        prm.leave_subsection();
+      }
+      prm.leave_subsection();
+    }
+
+    template <int dim>
+    void
+    SolidBody<dim>::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solid");
+      {
+        const std::string ti = prm.get("Time integrator");
+        integrator = (ti == "quasi-static" ? TimeIntegrator::quasi_static :
+                      ti == "newmark"      ? TimeIntegrator::newmark :
+                                             TimeIntegrator::implicit);
+        density_ratio = prm.get_double("Density ratio");
+        if (integrator != TimeIntegrator::quasi_static && !(density_ratio > 0))
+          throw InputError("Solid/Density ratio",
+                           "must be positive for a dynamic time integrator; "
+                           "use 'Time integrator = quasi-static' for a massless "
+                           "solid");
+        for (const int id : Utilities::string_to_int(
+               Utilities::split_string_list(prm.get("Clamped boundary ids"))))
+          clamped_ids.insert(static_cast<types::boundary_id>(id));
+        pin_rigid_modes = prm.get_bool("Pin rigid body modes");
+        if (pin_rigid_modes && !clamped_ids.empty())
+          throw InputError("Solid/Pin rigid body modes",
+                           "the body is already held by 'Clamped boundary ids'; "
+                           "pinning as well over-constrains it: set one of the two");
+
+        prm.enter_subsection("Geometry");
+        geometry_name = prm.get("Model name");
+        geometry = PluginRegistry<Geometry::Interface<dim>>::create(
+          geometry_name, "Solid/Geometry/Model name");
+        prm.enter_subsection(geometry_name);
+        geometry->parse_parameters(prm);
+        prm.leave_subsection();
+        prm.leave_subsection();
+
+        prm.enter_subsection("Material model");
+        material_name = prm.get("Model name");
+        material = PluginRegistry<MaterialModel::Interface<dim>>::create(
+          material_name, "Solid/Material model/Model name");
+        prm.enter_subsection(material_name);
+        material->parse_parameters(prm);
+        prm.leave_subsection();
+        prm.leave_subsection();
+
+        prm.enter_subsection("Actuation");
+        active_strain.parse_parameters(prm);
+        prm.leave_subsection();
+        active_strain.initialize(*geometry);
+
+        prm.enter_subsection("Solver");
+        newton_rel_tol        = prm.get_double("Newton relative tolerance");
+        newton_abs_tol        = prm.get_double("Newton absolute tolerance");
+        newton_max_iterations = prm.get_integer("Newton maximum iterations");
+        line_search           = prm.get_bool("Line search");
+        linear_solver         = prm.get("Linear solver");
+        prm.leave_subsection();
+      }
+      prm.leave_subsection();
+    }
+
+    template <int dim>
+    void
+    SolidBody<dim>::set_gravity(const Tensor<1, dim> &g)
+    {
+      gravity = g;
+    }
+
+    template <int dim>
+    std::string
+    SolidBody<dim>::integrator_name() const
+    {
+      return integrator == TimeIntegrator::quasi_static ? "quasi-static" :
+             integrator == TimeIntegrator::newmark      ? "newmark" :
+                                                          "implicit";
+    }
+
+    template <int dim>
+    std::string
+    SolidBody<dim>::description() const
+    {
+      return "geometry '" + geometry_name + "', material '" + material_name +
+             "', " + (active_strain.is_active() ? "active" : "passive") +
+             ", time integrator '" + integrator_name() + "'";
+    }
+
+    template <int dim>
+    void
+    SolidBody<dim>::setup()
+    {
+      {
+        Triangulation<dim> coarse;
+        geometry->create_coarse_mesh(coarse);
+        triangulation.copy_triangulation(coarse);
+      }
+
+      // User mistakes that only the mesh reveals, before any work.
+      std::set<types::boundary_id> mesh_ids;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          if (cell->is_locally_owned())
+            material->check_material_id(cell->material_id());
+          for (const auto f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              mesh_ids.insert(cell->face(f)->boundary_id());
+        }
+      for (const auto id : clamped_ids)
+        if (mesh_ids.count(id) == 0)
+          {
+            std::string available;
+            for (const auto m : mesh_ids)
+              available += (available.empty() ? "" : ", ") + std::to_string(m);
+            throw InputError("Solid/Clamped boundary ids",
+                             "boundary id " + std::to_string(id) +
+                               " does not exist on this mesh; it has " +
+                               available + " (" +
+                               geometry->boundary_id_description() + ")");
+          }
+
+      dof_handler.distribute_dofs(fe);
+      locally_owned = dof_handler.locally_owned_dofs();
+      DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant);
+      setup_constraints();
+
+      DynamicSparsityPattern dsp(locally_relevant);
+      DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);
+      SparsityTools::distribute_sparsity_pattern(dsp,
+                                                 locally_owned,
+                                                 mpi_communicator,
+                                                 locally_relevant);
+      tangent.reinit(locally_owned, locally_owned, dsp, mpi_communicator);
+      mass.reinit(locally_owned, locally_owned, dsp, mpi_communicator);
+
+      for (auto *v : {&u,
+                      &u_old,
+                      &u_older,
+                      &velocity,
+                      &acceleration,
+                      &body_force,
+                      &residual_vector,
+                      &newton_update,
+                      &u_predicted})
+        v->reinit(locally_owned, mpi_communicator);
+
+      const unsigned int n_q = Utilities::pow(2, dim);
+      fa_gauss.resize(triangulation.n_active_cells() * n_q);
+      fa_center.resize(triangulation.n_active_cells());
+      assemble_mass_and_body_force();
+      update_active_strain(0.);
+    }
+
+    template <int dim>
+    void
+    SolidBody<dim>::setup_constraints()
+    {
+      constraints.clear();
+      constraints.reinit(locally_relevant);
+      for (const auto id : clamped_ids)
+        VectorTools::interpolate_boundary_values(dof_handler,
+                                                 id,
+                                                 Functions::ZeroFunction<dim>(dim),
+                                                 constraints);
+      if (pin_rigid_modes)
+        {
+          // Corners of the bounding box: A (min), B (+x), C (+z, 3D).
+          const auto bbox = GridTools::compute_bounding_box(triangulation);
+          Point<dim> A = bbox.get_boundary_points().first;
+          Point<dim> B = A, C = A;
+          B[0]         = bbox.get_boundary_points().second[0];
+          if (dim == 3)
+            C[dim - 1] = bbox.get_boundary_points().second[dim - 1];
+          // Components to fix at each: A all; B all but x; C the y component.
+          std::vector<std::pair<Point<dim>, std::vector<unsigned int>>> pins;
+          std::vector<unsigned int> all(dim), not_x;
+          for (unsigned int d = 0; d < dim; ++d)
+            all[d] = d;
+          for (unsigned int d = 1; d < dim; ++d)
+            not_x.push_back(d);
+          pins.emplace_back(A, all);
+          pins.emplace_back(B, not_x);
+          if (dim == 3)
+            pins.emplace_back(C, std::vector<unsigned int>{1});
+          for (const auto &pin : pins)
+            {
+              // Nearest vertex over all ranks; the ranks that see it constrain it.
+              double best = std::numeric_limits<double>::max();
+              for (const auto &cell : dof_handler.active_cell_iterators())
+                if (!cell->is_artificial())
+                  for (const auto v : cell->vertex_indices())
+                    best = std::min(best, cell->vertex(v).distance(pin.first));
+              const double global_best =
+                Utilities::MPI::min(best, mpi_communicator);
+              for (const auto &cell : dof_handler.active_cell_iterators())
+                if (!cell->is_artificial())
+                  for (const auto v : cell->vertex_indices())
+                    if (cell->vertex(v).distance(pin.first) <=
+                        global_best * (1 + 1e-12) + 1e-14)
+                      for (const unsigned int c : pin.second)
+                        {
+                          const auto dof = cell->vertex_dof_index(v, c);
+                          if (locally_relevant.is_element(dof) &&
+                              !constraints.is_constrained(dof))
+                            constraints.add_line(dof);
+                        }
+            }
+        }
+      constraints.close();
+    }
+
+    template <int dim>
+    void
+    SolidBody<dim>::assemble_mass_and_body_force()
+    {
+      mass       = 0;
+      body_force = 0;
+      const QGauss<dim>  quadrature(2);
+      FEValues<dim>      fe_values(mapping,
+                              fe,
+                              quadrature,
+                              update_values | update_JxW_values);
+      const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
+      FullMatrix<double> cell_mass(dofs_per_cell, dofs_per_cell);
+      Vector<double>     cell_force(dofs_per_cell);
+      std::vector<types::global_dof_index> dofs(dofs_per_cell);
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            cell_mass  = 0;
+            cell_force = 0;
+            for (const unsigned int q : fe_values.quadrature_point_indices())
+              for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                {
+                  const unsigned int ci = fe.system_to_component_index(i).first;
+                  const double       Ni = fe_values.shape_value(i, q);
+                  cell_force(i) += density_ratio * gravity[ci] * Ni * fe_values.JxW(q);
+                  for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                    if (fe.system_to_component_index(j).first == ci)
+                      cell_mass(i, j) += density_ratio * Ni *
+                                         fe_values.shape_value(j, q) *
+                                         fe_values.JxW(q);
+                }
+            cell->get_dof_indices(dofs);
+            constraints.distribute_local_to_global(
+              cell_mass, cell_force, dofs, mass, body_force);
+          }
+      mass.compress(VectorOperation::add);
+      body_force.compress(VectorOperation::add);
+    }
+
+    template <int dim>
+    void
+    SolidBody<dim>::update_active_strain(const double t)
+    {
+      const QGauss<dim> quadrature(2);
+      const QGauss<dim> center(1);
+      FEValues<dim>     fe_values(mapping, fe, quadrature, update_quadrature_points);
+      FEValues<dim>     fe_center(mapping, fe, center, update_quadrature_points);
+      const unsigned int n_q = quadrature.size();
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_center.reinit(cell);
+            const unsigned int index = cell->active_cell_index();
+            for (unsigned int q = 0; q < n_q; ++q)
+              fa_gauss[index * n_q + q] =
+                active_strain.value(fe_values.quadrature_point(q), t);
+            fa_center[index] = active_strain.value(fe_center.quadrature_point(0), t);
+          }
+    }
+
+    template <int dim>
+    bool
+    SolidBody<dim>::assemble(const TrilinosWrappers::MPI::Vector &u_owned,
+                             const bool                           want_tangent,
+                             TrilinosWrappers::MPI::Vector       &residual)
+    {
+      Timer timer;
+      TrilinosWrappers::MPI::Vector u_ghosted(locally_owned,
+                                              locally_relevant,
+                                              mpi_communicator);
+      u_ghosted = u_owned;
+      if (want_tangent)
+        tangent = 0;
+      residual = 0;
+
+      const QGauss<dim>  quadrature(2);
+      const QGauss<dim>  center(1);
+      FEValues<dim>      fe_values(mapping, fe, quadrature, update_gradients | update_JxW_values);
+      FEValues<dim>      fe_center(mapping, fe, center, update_gradients | update_JxW_values);
+      const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
+      const unsigned int n_q           = quadrature.size();
+      FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell);
+      Vector<double>     cell_residual(dofs_per_cell), local_u(dofs_per_cell);
+      std::vector<types::global_dof_index> dofs(dofs_per_cell);
+      std::vector<unsigned int>            component(dofs_per_cell);
+      for (unsigned int i = 0; i < dofs_per_cell; ++i)
+        component[i] = fe.system_to_component_index(i).first;
+      std::vector<Tensor<1, dim>> grad(dofs_per_cell);
+      MaterialModel::Response<dim> response;
+      bool                         valid = true;
+
+      // One quadrature pass: the distortional part at the Gauss points, the
+      // volumetric part at the cell centre.
+      auto integrate = [&](FEValues<dim> &fev,
+                           const unsigned int q,
+                           const Actuation::ActiveStrainValue<dim> &fa,
+                           const MaterialModel::EnergyPart part,
+                           const types::material_id id) {
+        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+          grad[i] = fev.shape_grad(i, q);
+        Tensor<2, dim> F = unit_symmetric_tensor<dim>();
+        for (unsigned int j = 0; j < dofs_per_cell; ++j)
+          for (unsigned int d = 0; d < dim; ++d)
+            F[component[j]][d] += local_u(j) * grad[j][d];
+        if (!(determinant(F) > 0))
+          {
+            valid = false;
+            return;
+          }
+        material->evaluate(F, fa.Fa_inverse, fa.det_Fa, id, part, want_tangent, response);
+        const double JxW = fev.JxW(q);
+        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+          cell_residual(i) += (response.P[component[i]] * grad[i]) * JxW;
+        if (want_tangent)
+          for (unsigned int j = 0; j < dofs_per_cell; ++j)
+            {
+              // A : grad N_j, contracted over the last two indices.
+              Tensor<2, dim> AgradNj;
+              for (unsigned int a = 0; a < dim; ++a)
+                for (unsigned int b = 0; b < dim; ++b)
+                  for (unsigned int l = 0; l < dim; ++l)
+                    AgradNj[a][b] += response.A[a][b][component[j]][l] * grad[j][l];
+              for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                cell_matrix(i, j) += (AgradNj[component[i]] * grad[i]) * JxW;
+            }
+      };
+
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_values(u_ghosted, local_u);
+            cell_matrix   = 0;
+            cell_residual = 0;
+            const unsigned int index = cell->active_cell_index();
+            fe_values.reinit(cell);
+            for (unsigned int q = 0; q < n_q; ++q)
+              integrate(fe_values,
+                        q,
+                        fa_gauss[index * n_q + q],
+                        MaterialModel::EnergyPart::distortional,
+                        cell->material_id());
+            fe_center.reinit(cell);
+            integrate(fe_center,
+                      0,
+                      fa_center[index],
+                      MaterialModel::EnergyPart::volumetric,
+                      cell->material_id());
+            cell->get_dof_indices(dofs);
+            if (want_tangent)
+              constraints.distribute_local_to_global(
+                cell_matrix, cell_residual, dofs, tangent, residual);
+            else
+              constraints.distribute_local_to_global(cell_residual, dofs, residual);
+          }
+      residual.compress(VectorOperation::add);
+      if (want_tangent)
+        tangent.compress(VectorOperation::add);
+
+      // Inertia and body force: r += c M (u - u_pred) - f.
+      residual.add(-1., body_force);
+      if (inertia_coefficient != 0)
+        {
+          TrilinosWrappers::MPI::Vector tmp(u_owned), prod(u_owned);
+          tmp -= u_predicted;
+          mass.vmult(prod, tmp);
+          residual.add(inertia_coefficient, prod);
+          if (want_tangent)
+            tangent.add(inertia_coefficient, mass);
+        }
+      assembly_time += timer.wall_time();
+      return Utilities::MPI::min(valid ? 1 : 0, mpi_communicator) == 1;
+    }
+
+    template <int dim>
+    double
+    SolidBody<dim>::residual_norm(const TrilinosWrappers::MPI::Vector &r) const
+    {
+      return r.l2_norm();
+    }
+
+    template <int dim>
+    void
+    SolidBody<dim>::solve_linear(TrilinosWrappers::MPI::Vector       &du,
+                                 const TrilinosWrappers::MPI::Vector &rhs)
+    {
+      Timer timer;
+      if (linear_solver == "direct")
+        {
+          SolverControl                  control(1, 0);
+          TrilinosWrappers::SolverDirect solver(
+            control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+          solver.solve(tangent, du, rhs);
+        }
+      else
+        {
+          TrilinosWrappers::PreconditionAMG                 amg;
+          TrilinosWrappers::PreconditionAMG::AdditionalData data;
+          data.elliptic              = true;
+          data.higher_order_elements = false;
+          data.smoother_sweeps       = 2;
+          data.aggregation_threshold = 0.02;
+          std::vector<std::vector<bool>> modes;
+          DoFTools::extract_constant_modes(dof_handler, ComponentMask(), modes);
+          data.constant_modes = modes;
+          amg.initialize(tangent, data);
+          SolverControl control(10000, 1e-12 * rhs.l2_norm() + 1e-300);
+          SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+          cg.solve(tangent, du, rhs, amg);
+        }
+      constraints.distribute(du);
+      linear_solver_time += timer.wall_time();
+    }
+
+    template <int dim>
+    void
+    SolidBody<dim>::newton_solve(const unsigned int step, const double t)
+    {
+      auto fail = [&](const std::string &what) {
+        throw NumericalError(
+          step,
+          t,
+          what +
+            ". Reduce 'Time step', ramp the actuation more gently, or raise "
+            "'Solid/Solver/Newton maximum iterations'; for very stiff or "
+            "strongly contracted bodies refine the solid mesh.");
+      };
+
+      TrilinosWrappers::MPI::Vector trial(locally_owned, mpi_communicator);
+      TrilinosWrappers::MPI::Vector trial_residual(locally_owned, mpi_communicator);
+      double                        first_norm = -1;
+      for (newton_iterations = 0;; ++newton_iterations)
+        {
+          const bool valid = assemble(u, true, residual_vector);
+          if (!valid)
+            fail("the current iterate inverts an element (det F <= 0)");
+          const double norm = residual_norm(residual_vector);
+          if (!std::isfinite(norm))
+            fail("the residual norm is " + std::to_string(norm));
+          if (first_norm < 0)
+            first_norm = norm;
+          if (norm <= newton_abs_tol || norm <= newton_rel_tol * first_norm)
+            break;
+          if (newton_iterations >= newton_max_iterations)
+            fail("Newton did not converge in " +
+                 std::to_string(newton_max_iterations) +
+                 " iterations (residual " + std::to_string(norm) +
+                 ", first residual " + std::to_string(first_norm) + ")");
+
+          residual_vector *= -1.;
+          newton_update = 0;
+          solve_linear(newton_update, residual_vector);
+          ++total_newton_iterations;
+
+          double alpha = 1;
+          for (unsigned int ls = 0;; ++ls)
+            {
+              trial = u;
+              trial.add(alpha, newton_update);
+              if (!line_search)
+                {
+                  u = trial;
+                  break;
+                }
+              const bool   ok = assemble(trial, false, trial_residual);
+              const double trial_norm =
+                ok ? residual_norm(trial_residual) : std::numeric_limits<double>::infinity();
+              if (ok && (trial_norm < (1 - 1e-4 * alpha) * norm ||
+                         trial_norm <= newton_abs_tol))
+                {
+                  u = trial;
+                  break;
+                }
+              if (ls == 12)
+                {
+                  // Round-off floor: a residual that can no longer decrease
+                  // but is tiny relative to the first one is converged.
+                  if (ok && trial_norm <= 1e-8 * first_norm)
+                    {
+                      u = trial;
+                      return;
+                    }
+                  fail("the line search found no decrease of the residual "
+                       "(residual " +
+                       std::to_string(norm) + ")");
+                }
+              alpha *= 0.5;
+            }
+        }
+    }
+
+    template <int dim>
+    void
+    SolidBody<dim>::advance(const unsigned int step, const double t_new, const double dt)
+    {
+      current_dt = dt;
+      update_active_strain(t_new);
+      switch (integrator)
+        {
+          case TimeIntegrator::quasi_static:
+            inertia_coefficient = 0;
+            u_predicted         = u_old;
+            break;
+          case TimeIntegrator::implicit:
+            inertia_coefficient = 1. / (dt * dt);
+            u_predicted         = u_old;
+            u_predicted *= 2.;
+            u_predicted -= u_older;
+            break;
+          case TimeIntegrator::newmark:
+            if (first_step)
+              {
+                // Initial acceleration from M a0 = f - f_int(u0).
+                inertia_coefficient = 0;
+                update_active_strain(t_new - dt);
+                assemble(u_old, false, residual_vector);
+                residual_vector *= -1.;
+                SolverControl                  control(1, 0);
+                TrilinosWrappers::SolverDirect solver(control);
+                solver.solve(mass, acceleration, residual_vector);
+                constraints.distribute(acceleration);
+                update_active_strain(t_new);
+              }
+            inertia_coefficient = 4. / (dt * dt);
+            u_predicted         = u_old;
+            u_predicted.add(dt, velocity, 0.25 * dt * dt, acceleration);
+            break;
+        }
+      u = (integrator == TimeIntegrator::quasi_static) ? u_old : u_predicted;
+      newton_solve(step, t_new);
+
+      switch (integrator)
+        {
+          case TimeIntegrator::quasi_static:
+            velocity = u;
+            velocity -= u_old;
+            velocity /= dt;
+            break;
+          case TimeIntegrator::implicit:
+            velocity = u;
+            velocity -= u_old;
+            velocity /= dt;
+            break;
+          case TimeIntegrator::newmark:
+            {
+              TrilinosWrappers::MPI::Vector a_new(u);
+              a_new -= u_predicted;
+              a_new *= 4. / (dt * dt);
+              velocity.add(0.5 * dt, acceleration, 0.5 * dt, a_new);
+              acceleration = a_new;
+              break;
+            }
+        }
+      u_older    = u_old;
+      u_old      = u;
+      first_step = false;
+    }
+
+    template <int dim>
+    Diagnostics
+    SolidBody<dim>::compute_diagnostics(const double t) const
+    {
+      (void)t;
+      TrilinosWrappers::MPI::Vector u_g(locally_owned, locally_relevant, mpi_communicator);
+      TrilinosWrappers::MPI::Vector v_g(locally_owned, locally_relevant, mpi_communicator);
+      u_g = u;
+      v_g = velocity;
+      const QGauss<dim> quadrature(2);
+      FEValues<dim>     fe_values(mapping,
+                              fe,
+                              quadrature,
+                              update_values | update_gradients | update_JxW_values |
+                                update_quadrature_points);
+      const FEValuesExtractors::Vector disp(0);
+      std::vector<Tensor<2, dim>>      grads(quadrature.size());
+      std::vector<Tensor<1, dim>>      uq(quadrature.size()), vq(quadrature.size());
+      const unsigned int               n_q = quadrature.size();
+      Diagnostics                      d;
+      std::vector<double>              com(dim, 0.), vcom(dim, 0.);
+      double                           min_J = std::numeric_limits<double>::max();
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values[disp].get_function_gradients(u_g, grads);
+            fe_values[disp].get_function_values(u_g, uq);
+            fe_values[disp].get_function_values(v_g, vq);
+            const unsigned int index = cell->active_cell_index();
+            const double       G     = material->shear_modulus(cell->material_id());
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                const Tensor<2, dim> F  = unit_symmetric_tensor<dim>() + grads[q];
+                const auto          &fa = fa_gauss[index * n_q + q];
+                const Tensor<2, dim> Fe = F * fa.Fa_inverse;
+                const double         JxW = fe_values.JxW(q);
+                min_J = std::min(min_J, determinant(F));
+                d.strain_energy +=
+                  0.5 * G * (scalar_product(Fe, Fe) - dim) * fa.det_Fa * JxW;
+                if (determinant(Fe) > 0)
+                  d.elastic_energy +=
+                    material->energy(Fe, cell->material_id()) * fa.det_Fa * JxW;
+                else
+                  d.elastic_energy = std::numeric_limits<double>::quiet_NaN();
+                d.volume += JxW;
+                d.mass += density_ratio * JxW;
+                d.kinetic_energy += 0.5 * density_ratio * vq[q].norm_square() * JxW;
+                const Point<dim> x = fe_values.quadrature_point(q) + uq[q];
+                for (unsigned int c = 0; c < dim; ++c)
+                  {
+                    com[c] += density_ratio * x[c] * JxW;
+                    vcom[c] += density_ratio * vq[q][c] * JxW;
+                  }
+              }
+          }
+      d.strain_energy  = Utilities::MPI::sum(d.strain_energy, mpi_communicator);
+      d.elastic_energy = Utilities::MPI::sum(d.elastic_energy, mpi_communicator);
+      d.kinetic_energy = Utilities::MPI::sum(d.kinetic_energy, mpi_communicator);
+      d.volume         = Utilities::MPI::sum(d.volume, mpi_communicator);
+      d.mass           = Utilities::MPI::sum(d.mass, mpi_communicator);
+      d.min_J          = Utilities::MPI::min(min_J, mpi_communicator);
+      Utilities::MPI::sum(com, mpi_communicator, com);
+      Utilities::MPI::sum(vcom, mpi_communicator, vcom);
+      const double m = (d.mass > 0 ? d.mass : d.volume);
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          d.center_of_mass.push_back(com[c] / m);
+          d.com_velocity.push_back(vcom[c] / m);
+        }
+      return d;
+    }
+
+    template <int dim>
+    std::vector<double>
+    SolidBody<dim>::point_displacement(const Point<dim> &X) const
+    {
+      TrilinosWrappers::MPI::Vector u_g(locally_owned, locally_relevant, mpi_communicator);
+      u_g = u;
+      std::vector<double> value(dim + 1, 0.);
+      try
+        {
+          const auto found =
+            GridTools::find_active_cell_around_point(mapping, dof_handler, X);
+          if (found.first.state() == IteratorState::valid &&
+              found.first->is_locally_owned())
+            {
+              const Quadrature<dim> q(
+                GeometryInfo<dim>::project_to_unit_cell(found.second));
+              FEValues<dim> fev(mapping, fe, q, update_values);
+              fev.reinit(found.first);
+              std::vector<Vector<double>> vals(1, Vector<double>(dim));
+              fev.get_function_values(u_g, vals);
+              for (unsigned int c = 0; c < dim; ++c)
+                value[c] = vals[0][c];
+              value[dim] = 1;
+            }
+        }
+      catch (...)
+        {
+          // Not on this rank's part of the mesh.
+        }
+      Utilities::MPI::sum(value, mpi_communicator, value);
+      if (value[dim] < 0.5)
+        throw InputError("Postprocess/point values/Points",
+                         "the point (" + Utilities::to_string(X[0]) + ", " +
+                           Utilities::to_string(X[1]) +
+                           (dim == 3 ? ", " + Utilities::to_string(X[2]) : "") +
+                           ") is not inside the solid's reference mesh");
+      // A point on a face shared by cells of two ranks is counted twice.
+      for (unsigned int c = 0; c < dim; ++c)
+        value[c] /= value[dim];
+      value.resize(dim);
+      return value;
+    }
+
+    template <int dim>
+    void
+    SolidBody<dim>::write_output(const std::string &directory,
+                                 const unsigned int output_index,
+                                 const double       time) const
+    {
+      TrilinosWrappers::MPI::Vector u_g(locally_owned, locally_relevant, mpi_communicator);
+      u_g = u;
+      Vector<float> energy_density(triangulation.n_active_cells()),
+        stretch(triangulation.n_active_cells()),
+        stress_invariant(triangulation.n_active_cells()),
+        material_ids(triangulation.n_active_cells()),
+        subdomain(triangulation.n_active_cells());
+      const QGauss<dim> center(1);
+      FEValues<dim>     fe_center(mapping, fe, center, update_gradients);
+      const FEValuesExtractors::Vector disp(0);
+      std::vector<Tensor<2, dim>>      grads(1);
+      MaterialModel::Response<dim>     r_dist, r_vol;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_center.reinit(cell);
+            fe_center[disp].get_function_gradients(u_g, grads);
+            const unsigned int   i  = cell->active_cell_index();
+            const auto          &fa = fa_center[i];
+            const Tensor<2, dim> F  = unit_symmetric_tensor<dim>() + grads[0];
+            const Tensor<2, dim> Fe = F * fa.Fa_inverse;
+            const double G = material->shear_modulus(cell->material_id());
+            energy_density[i] = 0.5 * G * (scalar_product(Fe, Fe) - dim);
+            stretch[i]        = fa.stretch;
+            if (determinant(F) > 0)
+              {
+                material->evaluate(F, fa.Fa_inverse, fa.det_Fa, cell->material_id(),
+                                   MaterialModel::EnergyPart::distortional, false, r_dist);
+                material->evaluate(F, fa.Fa_inverse, fa.det_Fa, cell->material_id(),
+                                   MaterialModel::EnergyPart::volumetric, false, r_vol);
+                // First invariant of the Cauchy stress, sigma = P F^T / J.
+                stress_invariant[i] =
+                  trace((r_dist.P + r_vol.P) * transpose(F)) / determinant(F);
+              }
+            material_ids[i] = cell->material_id();
+            subdomain[i]    = triangulation.locally_owned_subdomain();
+          }
+
+      DataOut<dim> data_out;
+      data_out.attach_dof_handler(dof_handler);
+      std::vector<DataComponentInterpretation::DataComponentInterpretation>
+        interpretation(dim, DataComponentInterpretation::component_is_part_of_vector);
+      data_out.add_data_vector(u_g,
+                               std::vector<std::string>(dim, "displacement"),
+                               DataOut<dim>::type_dof_data,
+                               interpretation);
+      data_out.add_data_vector(energy_density, "strain_energy_density");
+      data_out.add_data_vector(stretch, "active_stretch");
+      data_out.add_data_vector(stress_invariant, "stress_trace");
+      data_out.add_data_vector(material_ids, "material_id");
+      data_out.add_data_vector(subdomain, "subdomain");
+      // Written in the current configuration: open directly in ParaView.
+      MappingQEulerian<dim, TrilinosWrappers::MPI::Vector> deformed(1, dof_handler, u_g);
+      data_out.build_patches(deformed, 1);
+      DataOutBase::VtkFlags flags;
+      flags.time = time;
+      data_out.set_flags(flags);
+      data_out.write_vtu_with_pvtu_record(
+        directory + "/", "solid", output_index, mpi_communicator, 5, 0);
+    }
+
+    template class SolidBody<2>;
+    template class SolidBody<3>;
+  } // namespace Solid
+} // namespace fdas
