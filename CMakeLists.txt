@@ -51,6 +51,10 @@ add_library(fdas_lib SHARED ${FDAS_SOURCES})
 set_target_properties(fdas_lib PROPERTIES OUTPUT_NAME fdas)
 target_include_directories(fdas_lib PUBLIC ${CMAKE_SOURCE_DIR}/include ${FFTW_INCLUDE_DIR})
 deal_ii_setup_target(fdas_lib)
+# The toolchain links with --as-needed: an executable that calls nothing in
+# libfdas directly (a test using plugins only through their registries) would
+# drop the library and with it every self-registering plugin.
+target_link_options(fdas_lib INTERFACE "LINKER:--no-as-needed")
 target_link_libraries(fdas_lib ${FFTW_MPI_LIBRARY} ${FFTW_LIBRARY})
 if(FFTW_THREADS_LIBRARY)
   target_link_libraries(fdas_lib ${FFTW_THREADS_LIBRARY})
