@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plot columns of an fdas statistics.txt against time into a PNG."""
 import argparse
 

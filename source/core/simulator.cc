@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <sstream>
 
 namespace fdas
 {
@@ -79,7 +80,7 @@ namespace fdas
     : mpi_communicator(comm)
     , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0)
     , result_out(std::cout, Utilities::MPI::this_mpi_process(comm) == 0)
-    , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
+    , timer(pcout, TimerOutput::never, TimerOutput::wall_times)
   {
     end_time = prm.get_double("End time");
     dt       = prm.get_double("Time step");
@@ -227,7 +228,15 @@ namespace fdas
     for (auto &p : postprocessors)
       {
         std::ostringstream s;
-        p->finalize(*this, statistics, s);
+        try
+          {
+            p->finalize(*this, statistics, s);
+          }
+        catch (...)
+          {
+            result_out << s.str() << std::flush;
+            throw;
+          }
         result_out << s.str();
       }
     if (!quiet)

@@ -35,7 +35,7 @@ namespace fdas
         dealii::Utilities::split_string_list(prm.get(name)));
       for (const double v : values)
         if (positive && !(v > 0))
-          throw InputError(path, "must be positive, got " + std::to_string(v));
+          throw InputError(path, "must be positive, got " + short_string(v));
     }
 
     void

@@ -30,7 +30,7 @@ namespace fdas
         if (nu >= 0.5)
             throw InputError(path + "Poisson ratio",
                              "must be below 0.5 (got " +
-                               std::to_string(nu) +
+                               short_string(nu) +
                                "); use neo-Hookean with a large volumetric "
                                "penalty for nearly incompressible solids");
     }

@@ -22,9 +22,11 @@ namespace fdas
         "Quantities",
         "",
         dealii::Patterns::Anything(),
-        "Entries 'COLUMN OPERATION REFERENCE' separated by ';'. COLUMN is a "
-        "statistics column (e.g. u_y(A)), OPERATION one of final, mean, "
-        "amplitude, frequency, max, min; REFERENCE a number or 'none'. "
+        "Entries 'COLUMN OPERATION REFERENCE [TOLERANCE]' separated by ';'. "
+        "COLUMN is a statistics column (e.g. u_y(A)), OPERATION one of final, "
+        "mean, amplitude, frequency, max, min; REFERENCE a number or 'none'. "
+        "With a TOLERANCE the run fails (exit code 4) if the relative error "
+        "(the absolute error for a zero reference) exceeds it. "
         "mean and amplitude are (max + min)/2 and (max - min)/2 over the last "
         "full period, frequency counts upward crossings of the mean.");
       prm.declare_entry("Analysis start time",
@@ -44,8 +46,21 @@ namespace fdas
         {
           std::istringstream  in(entry);
           Quantity            q;
-          std::string         ref;
-          in >> q.column >> q.operation >> ref;
+          std::string         ref, tol;
+          in >> q.column >> q.operation >> ref >> tol;
+          if (!tol.empty())
+            {
+              try
+                {
+                  q.tolerance = std::stod(tol);
+                }
+              catch (...)
+                {
+                  throw InputError(path, "tolerance '" + tol + "' is not a number");
+                }
+              if (ref == "none")
+                throw InputError(path, "entry '" + entry + "' has a tolerance but no reference");
+            }
           const std::vector<std::string> ops = {"final", "mean", "amplitude",
                                                 "frequency", "max", "min"};
           if (q.column.empty() || ref.empty() ||
@@ -118,6 +133,7 @@ namespace fdas
                                        std::ostream     &out)
     {
       const std::vector<double> t = stats.column("time");
+      std::string               failures;
       for (const auto &q : quantities)
         {
           if (!stats.has_column(q.column))
@@ -148,13 +164,35 @@ namespace fdas
           std::ostringstream line;
           line << std::setprecision(6) << "result: " << q.column << ' ' << q.operation
                << " = " << value << " reference = ";
-          if (q.reference)
+          if (q.reference && *q.reference != 0)
             line << *q.reference << " relative_error = "
                  << std::abs(value - *q.reference) / std::abs(*q.reference);
+          else if (q.reference)
+            line << "0 relative_error = none";
           else
             line << "none relative_error = none";
           out << line.str() << '\n';
+          if (q.tolerance)
+            {
+              const double error = (*q.reference == 0) ?
+                                     std::abs(value) :
+                                     std::abs(value - *q.reference) / std::abs(*q.reference);
+              const bool   ok = (error <= *q.tolerance);
+              out << "check: " << q.column << ' ' << q.operation
+                  << (*q.reference == 0 ? " absolute" : " relative") << " error <= "
+                  << *q.tolerance << ": " << (ok ? "passed" : "FAILED") << '\n';
+              if (!ok)
+                {
+                  std::ostringstream f;
+                  f << std::setprecision(6) << q.column << ' ' << q.operation << " = "
+                    << value << " against " << *q.reference << " (error " << error
+                    << ", tolerance " << *q.tolerance << ")";
+                  failures += (failures.empty() ? "" : "; ") + f.str();
+                }
+            }
         }
+      if (!failures.empty())
+        throw CheckFailed(failures);
     }
 
     template class ReferenceComparison<2>;

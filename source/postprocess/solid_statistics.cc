@@ -17,13 +17,19 @@ namespace fdas
                         dealii::Patterns::Double(0),
                         "Stop with a diagnosis if the elastic or kinetic energy "
                         "exceeds this value (a diverging run).");
+      prm.declare_entry("Stress statistics",
+                        "false",
+                        dealii::Patterns::Bool(),
+                        "Also report the largest first Piola stress |P| over the "
+                        "Gauss points (costs about one residual assembly).");
     }
 
     template <int dim>
     void
     SolidStatistics<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      max_energy = prm.get_double("Maximum energy");
+      max_energy        = prm.get_double("Maximum energy");
+      stress_statistics = prm.get_bool("Stress statistics");
     }
 
     template <int dim>
@@ -33,7 +39,7 @@ namespace fdas
       const auto *solid = sim.solid();
       if (solid == nullptr)
         return;
-      const Solid::Diagnostics d = solid->compute_diagnostics(sim.time());
+      const Solid::Diagnostics d = solid->compute_diagnostics(sim.time(), stress_statistics);
       stats.add_value("strain_energy", d.strain_energy);
       stats.add_value("elastic_energy", d.elastic_energy);
       stats.add_value("kinetic_energy", d.kinetic_energy);
@@ -43,6 +49,9 @@ namespace fdas
       for (unsigned int c = 0; c < dim; ++c)
         stats.add_value(std::string("com_velocity_") + axes[c], d.com_velocity[c]);
       stats.add_value("min_det_F", d.min_J);
+      stats.add_value("max_elastic_strain", d.max_elastic_strain);
+      if (stress_statistics)
+        stats.add_value("max_stress", d.max_stress);
       stats.add_value("newton_iterations", solid->last_newton_iterations());
 
       for (const auto &[name, value] : {std::make_pair("elastic energy", d.elastic_energy),

@@ -17,7 +17,10 @@
 #include <fdas/core/input_error.h>
 #include <fdas/solid/solid_body.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <limits>
 
 namespace fdas
@@ -232,11 +235,14 @@ namespace fdas
             std::string available;
             for (const auto m : mesh_ids)
               available += (available.empty() ? "" : ", ") + std::to_string(m);
-            throw InputError("Solid/Clamped boundary ids",
-                             "boundary id " + std::to_string(id) +
-                               " does not exist on this mesh; it has " +
-                               available + " (" +
-                               geometry->boundary_id_description() + ")");
+            {
+              std::string ids = geometry->boundary_id_description();
+              std::replace(ids.begin(), ids.end(), '\n', ';');
+              throw InputError("Solid/Clamped boundary ids",
+                               "boundary id " + std::to_string(id) +
+                                 " does not exist on this mesh; it has " + available +
+                                 " (" + ids + ")");
+            }
           }
 
       dof_handler.distribute_dofs(fe);
@@ -269,6 +275,9 @@ namespace fdas
       fa_center.resize(triangulation.n_active_cells());
       assemble_mass_and_body_force();
       update_active_strain(0.);
+      const auto box = GridTools::compute_bounding_box(triangulation);
+      body_diameter  = box.get_boundary_points().first.distance(
+        box.get_boundary_points().second);
     }
 
     template <int dim>
@@ -421,7 +430,8 @@ namespace fdas
         component[i] = fe.system_to_component_index(i).first;
       std::vector<Tensor<1, dim>> grad(dofs_per_cell);
       MaterialModel::Response<dim> response;
-      bool                         valid = true;
+      bool                         valid  = true;
+      double                       energy = 0;
 
       // One quadrature pass: the distortional part at the Gauss points, the
       // volumetric part at the cell centre.
@@ -443,6 +453,7 @@ namespace fdas
           }
         material->evaluate(F, fa.Fa_inverse, fa.det_Fa, id, part, want_tangent, response);
         const double JxW = fev.JxW(q);
+        energy += response.energy * JxW;
         for (unsigned int i = 0; i < dofs_per_cell; ++i)
           cell_residual(i) += (response.P[component[i]] * grad[i]) * JxW;
         if (want_tangent)
@@ -490,17 +501,21 @@ namespace fdas
       if (want_tangent)
         tangent.compress(VectorOperation::add);
 
-      // Inertia and body force: r += c M (u - u_pred) - f.
+      // Inertia and body force: r += c M (u - u_pred) - f; the potential
+      // whose gradient r is gets the matching terms (line-search merit).
       residual.add(-1., body_force);
+      energy = Utilities::MPI::sum(energy, mpi_communicator) - (body_force * u_owned);
       if (inertia_coefficient != 0)
         {
           TrilinosWrappers::MPI::Vector tmp(u_owned), prod(u_owned);
           tmp -= u_predicted;
           mass.vmult(prod, tmp);
           residual.add(inertia_coefficient, prod);
+          energy += 0.5 * inertia_coefficient * (tmp * prod);
           if (want_tangent)
             tangent.add(inertia_coefficient, mass);
         }
+      potential = energy;
       assembly_time += timer.wall_time();
       return Utilities::MPI::min(valid ? 1 : 0, mpi_communicator) == 1;
     }
@@ -545,6 +560,17 @@ namespace fdas
       linear_solver_time += timer.wall_time();
     }
 
+    namespace
+    {
+      std::string
+      sci(const double x)
+      {
+        std::ostringstream s;
+        s << std::setprecision(3) << std::scientific << x;
+        return s.str();
+      }
+    } // namespace
+
     template <int dim>
     void
     SolidBody<dim>::newton_solve(const unsigned int step, const double t)
@@ -562,6 +588,10 @@ namespace fdas
       TrilinosWrappers::MPI::Vector trial(locally_owned, mpi_communicator);
       TrilinosWrappers::MPI::Vector trial_residual(locally_owned, mpi_communicator);
       double                        first_norm = -1;
+      // Positions converged to round-off also end the iteration: a residual
+      // of stiff bodies cannot fall below ~1e-16 of its stress scale.
+      const double position_tolerance = 1e-12 * body_diameter;
+      double       last_update        = std::numeric_limits<double>::max();
       for (newton_iterations = 0;; ++newton_iterations)
         {
           const bool valid = assemble(u, true, residual_vector);
@@ -569,23 +599,30 @@ namespace fdas
             fail("the current iterate inverts an element (det F <= 0)");
           const double norm = residual_norm(residual_vector);
           if (!std::isfinite(norm))
-            fail("the residual norm is " + std::to_string(norm));
+            fail("the residual norm is " + sci(norm));
           if (first_norm < 0)
             first_norm = norm;
-          if (norm <= newton_abs_tol || norm <= newton_rel_tol * first_norm)
+          if (norm <= newton_abs_tol || norm <= newton_rel_tol * first_norm ||
+              last_update <= position_tolerance)
             break;
           if (newton_iterations >= newton_max_iterations)
             fail("Newton did not converge in " +
                  std::to_string(newton_max_iterations) +
-                 " iterations (residual " + std::to_string(norm) +
-                 ", first residual " + std::to_string(first_norm) + ")");
+                 " iterations (residual " + sci(norm) + ", first residual " +
+                 sci(first_norm) + ", last update " + sci(last_update) + ")");
 
           residual_vector *= -1.;
           newton_update = 0;
           solve_linear(newton_update, residual_vector);
           ++total_newton_iterations;
 
-          double alpha = 1;
+          // Line search on the potential (the problem is conservative: elastic
+          // energy, inertia and loads); a step that lowers the residual norm
+          // is taken at once. Requiring the residual norm to decrease would
+          // stall bending problems, whose first Newton step raises it.
+          const double potential0 = potential;
+          const double slope      = -(residual_vector * newton_update); // dPi/dalpha < 0
+          double       alpha      = 1;
           for (unsigned int ls = 0;; ++ls)
             {
               trial = u;
@@ -598,27 +635,19 @@ namespace fdas
               const bool   ok = assemble(trial, false, trial_residual);
               const double trial_norm =
                 ok ? residual_norm(trial_residual) : std::numeric_limits<double>::infinity();
-              if (ok && (trial_norm < (1 - 1e-4 * alpha) * norm ||
-                         trial_norm <= newton_abs_tol))
+              const double tolerance = 1e-12 * (std::abs(potential0) + std::abs(slope));
+              if (ok && (trial_norm < norm ||
+                         potential <= potential0 + 1e-4 * alpha * slope + tolerance))
                 {
                   u = trial;
                   break;
                 }
               if (ls == 12)
-                {
-                  // Round-off floor: a residual that can no longer decrease
-                  // but is tiny relative to the first one is converged.
-                  if (ok && trial_norm <= 1e-8 * first_norm)
-                    {
-                      u = trial;
-                      return;
-                    }
-                  fail("the line search found no decrease of the residual "
-                       "(residual " +
-                       std::to_string(norm) + ")");
-                }
+                fail("the line search found no decrease of the potential energy "
+                     "(residual " + sci(norm) + ")");
               alpha *= 0.5;
             }
+          last_update = alpha * newton_update.linfty_norm();
         }
     }
 
@@ -691,7 +720,7 @@ namespace fdas
 
     template <int dim>
     Diagnostics
-    SolidBody<dim>::compute_diagnostics(const double t) const
+    SolidBody<dim>::compute_diagnostics(const double t, const bool with_stress) const
     {
       (void)t;
       TrilinosWrappers::MPI::Vector u_g(locally_owned, locally_relevant, mpi_communicator);
@@ -711,6 +740,7 @@ namespace fdas
       Diagnostics                      d;
       std::vector<double>              com(dim, 0.), vcom(dim, 0.);
       double                           min_J = std::numeric_limits<double>::max();
+      MaterialModel::Response<dim>     r_dist, r_vol;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -727,6 +757,17 @@ namespace fdas
                 const Tensor<2, dim> Fe = F * fa.Fa_inverse;
                 const double         JxW = fe_values.JxW(q);
                 min_J = std::min(min_J, determinant(F));
+                d.max_elastic_strain =
+                  std::max(d.max_elastic_strain,
+                           (transpose(Fe) * Fe - unit_symmetric_tensor<dim>()).norm());
+                if (with_stress && determinant(F) > 0)
+                  {
+                    material->evaluate(F, fa.Fa_inverse, fa.det_Fa, cell->material_id(),
+                                       MaterialModel::EnergyPart::distortional, false, r_dist);
+                    material->evaluate(F, fa.Fa_inverse, fa.det_Fa, cell->material_id(),
+                                       MaterialModel::EnergyPart::volumetric, false, r_vol);
+                    d.max_stress = std::max(d.max_stress, (r_dist.P + r_vol.P).norm());
+                  }
                 d.strain_energy +=
                   0.5 * G * (scalar_product(Fe, Fe) - dim) * fa.det_Fa * JxW;
                 if (determinant(Fe) > 0)
@@ -751,6 +792,8 @@ namespace fdas
       d.volume         = Utilities::MPI::sum(d.volume, mpi_communicator);
       d.mass           = Utilities::MPI::sum(d.mass, mpi_communicator);
       d.min_J          = Utilities::MPI::min(min_J, mpi_communicator);
+      d.max_elastic_strain = Utilities::MPI::max(d.max_elastic_strain, mpi_communicator);
+      d.max_stress         = Utilities::MPI::max(d.max_stress, mpi_communicator);
       Utilities::MPI::sum(com, mpi_communicator, com);
       Utilities::MPI::sum(vcom, mpi_communicator, vcom);
       const double m = (d.mass > 0 ? d.mass : d.volume);
@@ -769,34 +812,45 @@ namespace fdas
       TrilinosWrappers::MPI::Vector u_g(locally_owned, locally_relevant, mpi_communicator);
       u_g = u;
       std::vector<double> value(dim + 1, 0.);
-      try
+      // The reference point does not move: locate it once.
+      const std::array<double, dim> key = [&] {
+        std::array<double, dim> k;
+        for (unsigned int d = 0; d < dim; ++d)
+          k[d] = X[d];
+        return k;
+      }();
+      auto it = point_cache.find(key);
+      if (it == point_cache.end())
         {
-          const auto found =
-            GridTools::find_active_cell_around_point(mapping, dof_handler, X);
-          if (found.first.state() == IteratorState::valid &&
-              found.first->is_locally_owned())
+          std::pair<typename DoFHandler<dim>::active_cell_iterator, Point<dim>> found;
+          try
             {
-              const Quadrature<dim> q(
-                GeometryInfo<dim>::project_to_unit_cell(found.second));
-              FEValues<dim> fev(mapping, fe, q, update_values);
-              fev.reinit(found.first);
-              std::vector<Vector<double>> vals(1, Vector<double>(dim));
-              fev.get_function_values(u_g, vals);
-              for (unsigned int c = 0; c < dim; ++c)
-                value[c] = vals[0][c];
-              value[dim] = 1;
+              const auto f = GridTools::find_active_cell_around_point(mapping, dof_handler, X);
+              if (f.first.state() == IteratorState::valid && f.first->is_locally_owned())
+                found = {f.first, GeometryInfo<dim>::project_to_unit_cell(f.second)};
             }
+          catch (...)
+            {
+              // Not on this rank's part of the mesh.
+            }
+          it = point_cache.emplace(key, found).first;
         }
-      catch (...)
+      if (it->second.first.state() == IteratorState::valid)
         {
-          // Not on this rank's part of the mesh.
+          const Quadrature<dim> q(it->second.second);
+          FEValues<dim>         fev(mapping, fe, q, update_values);
+          fev.reinit(it->second.first);
+          std::vector<Vector<double>> vals(1, Vector<double>(dim));
+          fev.get_function_values(u_g, vals);
+          for (unsigned int c = 0; c < dim; ++c)
+            value[c] = vals[0][c];
+          value[dim] = 1;
         }
       Utilities::MPI::sum(value, mpi_communicator, value);
       if (value[dim] < 0.5)
         throw InputError("Postprocess/point values/Points",
-                         "the point (" + Utilities::to_string(X[0]) + ", " +
-                           Utilities::to_string(X[1]) +
-                           (dim == 3 ? ", " + Utilities::to_string(X[2]) : "") +
+                         "the point (" + short_string(X[0]) + ", " + short_string(X[1]) +
+                           (dim == 3 ? ", " + short_string(X[2]) : "") +
                            ") is not inside the solid's reference mesh");
       // A point on a face shared by cells of two ranks is counted twice.
       for (unsigned int c = 0; c < dim; ++c)

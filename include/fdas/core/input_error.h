@@ -1,11 +1,21 @@
 #ifndef fdas_core_input_error_h
 #define fdas_core_input_error_h
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace fdas
 {
+  /// A number as a user wrote it (shortest round-trip-ish, 6 digits).
+  inline std::string
+  short_string(const double x)
+  {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+  }
+
   /**
    * A user mistake in the input (bad .prm value, unknown name, missing file,
    * contradictory settings). Caught in main(): one message naming the
@@ -34,6 +44,16 @@ namespace fdas
                    const std::string &message)
       : std::runtime_error("Numerical failure at step " + std::to_string(step) +
                            ", time " + std::to_string(time) + ": " + message)
+    {}
+  };
+
+  /// A benchmark value outside the tolerance its scene states.
+  class CheckFailed : public std::runtime_error
+  {
+  public:
+    /// @p message names the quantity, value, reference and tolerance.
+    explicit CheckFailed(const std::string &message)
+      : std::runtime_error("benchmark check failed: " + message)
     {}
   };
 } // namespace fdas

@@ -52,6 +52,7 @@ namespace fdas
         std::string           column;
         std::string           operation;
         std::optional<double> reference;
+        std::optional<double> tolerance;
       };
       std::vector<Quantity> quantities;
       double                start_time = 0;

@@ -28,7 +28,8 @@ namespace fdas
       execute(const Simulator<dim> &simulator, Statistics &statistics) override;
 
     private:
-      double max_energy = 1e30;
+      double max_energy        = 1e30;
+      bool   stress_statistics = false;
     };
   } // namespace Postprocess
 } // namespace fdas

@@ -16,6 +16,8 @@
 #include <fdas/material_model/interface.h>
 #include <fdas/solid/geometry/interface.h>
 
+#include <array>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -51,6 +53,10 @@ namespace fdas
       std::vector<double> center_of_mass, com_velocity;
       /// Smallest det F over the quadrature points.
       double min_J = 0;
+      /// Largest |Fe^T Fe - I| (Frobenius): zero iff F = R Fa everywhere.
+      double max_elastic_strain = 0;
+      /// Largest |P| (Frobenius) at the Gauss points, if requested.
+      double max_stress = 0;
     };
 
     /**
@@ -86,7 +92,7 @@ namespace fdas
 
       /// Global diagnostics of the current state at time @p t.
       Diagnostics
-      compute_diagnostics(const double t) const;
+      compute_diagnostics(const double t, const bool with_stress = false) const;
 
       /// Displacement at reference point @p X (all ranks get it).
       std::vector<double>
@@ -189,6 +195,12 @@ namespace fdas
       double   inertia_coefficient = 0;
       unsigned int newton_iterations = 0;
       double       current_dt        = 0;
+      double       body_diameter     = 1;
+      double       potential         = 0;
+      mutable std::map<std::array<double, dim>,
+                       std::pair<typename dealii::DoFHandler<dim>::active_cell_iterator,
+                                 dealii::Point<dim>>>
+        point_cache;
       bool         first_step        = true;
     };
   } // namespace Solid

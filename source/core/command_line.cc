@@ -1,0 +1,138 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <fdas/core/command_line.h>
+#include <fdas/core/input_error.h>
+#include <fdas/core/simulator.h>
+
+#include <fstream>
+
+namespace fdas
+{
+  namespace
+  {
+    void
+    print_help(std::ostream &out)
+    {
+      out << "fdas: fictitious domain / active strain fluid-structure interaction\n\n"
+             "usage:\n"
+             "  fdas SCENE.prm              run a scene (mpirun -np N fdas SCENE.prm for MPI)\n"
+             "  fdas --print-parameters     print every parameter with its default,\n"
+             "                              pattern and documentation\n"
+             "  fdas --help                 this text\n\n"
+             "Scenes ship in prm/ (quickstart.prm, paper/, benchmarks/); the dimension\n"
+             "is the scene's parameter 'Dimension'. Output goes to 'Output/Directory'\n"
+             "(statistics.txt, solid.pvd for ParaView). Exit codes: 0 success, 1 input\n"
+             "error, 2 numerical failure, 3 other error, 4 benchmark check failed.\n";
+    }
+
+    // deal.II's exception text carries the library's file and line; keep the
+    // part meant for the user, on one line.
+    std::string
+    user_message(const std::string &what)
+    {
+      const std::string key = "Additional information:";
+      const auto        pos = what.find(key);
+      std::string msg = (pos == std::string::npos) ? what : what.substr(pos + key.size());
+      const auto  st  = msg.find("Stacktrace:");
+      if (st != std::string::npos)
+        msg = msg.substr(0, st);
+      std::string out;
+      bool        space = false;
+      for (const char c : msg)
+        if (c == '\n' || c == ' ' || c == '\t')
+          space = !out.empty();
+        else
+          {
+            if (space)
+              out += ' ';
+            out += c;
+            space = false;
+          }
+      while (!out.empty() && (out.back() == '-' || out.back() == ' '))
+        out.pop_back();
+      return out;
+    }
+
+    template <int dim>
+    void
+    run_scene(const std::string &file)
+    {
+      dealii::ParameterHandler prm;
+      Simulator<dim>::declare_parameters(prm);
+      prm.parse_input(file);
+      Simulator<dim> simulator(MPI_COMM_WORLD, prm);
+      simulator.run();
+    }
+  } // namespace
+
+  int
+  run_command_line(const std::vector<std::string> &args,
+                   std::ostream                   &out,
+                   std::ostream                   &err)
+  {
+    const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    if (args.size() != 1 || args[0] == "--help" || args[0] == "-h")
+      {
+        if (root)
+          print_help(args.size() == 1 ? out : err);
+        return args.size() == 1 ? 0 : 1;
+      }
+    const std::string &arg = args[0];
+    try
+      {
+        if (arg == "--print-parameters")
+          {
+            dealii::ParameterHandler prm;
+            Simulator<2>::declare_parameters(prm);
+            if (root)
+              prm.print_parameters(out, dealii::ParameterHandler::PRM);
+            return 0;
+          }
+        if (!std::ifstream(arg))
+          throw InputError("(command line)",
+                           "cannot open the parameter file '" + arg +
+                             "'; give the path of a .prm file, e.g. prm/quickstart.prm");
+        // First pass reads only the dimension; the second checks everything.
+        dealii::ParameterHandler dim_prm;
+        dim_prm.declare_entry("Dimension", "2", dealii::Patterns::Integer(2, 3), "");
+        dim_prm.parse_input(arg, "", /*skip_undefined=*/true);
+        if (dim_prm.get_integer("Dimension") == 2)
+          run_scene<2>(arg);
+        else
+          run_scene<3>(arg);
+      }
+    catch (const InputError &e)
+      {
+        if (root)
+          err << "fdas: " << e.what() << std::endl;
+        return 1;
+      }
+    catch (const NumericalError &e)
+      {
+        if (root)
+          err << "fdas: " << e.what() << std::endl;
+        return 2;
+      }
+    catch (const CheckFailed &e)
+      {
+        if (root)
+          err << "fdas: " << e.what() << std::endl;
+        return 4;
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        if (root)
+          err << "fdas: input error: " << user_message(e.what()) << std::endl;
+        return 1;
+      }
+    catch (const std::exception &e)
+      {
+        if (root)
+          err << "fdas: error: " << e.what() << std::endl;
+        return 3;
+      }
+    return 0;
+  }
+} // namespace fdas
