@@ -9,6 +9,7 @@
 #include <fdas/solid/geometry/bell.h>
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,6 +20,15 @@ namespace fdas
     namespace
     {
       const std::string bell_path = "Solid/Geometry/bell/";
+
+      /// A number with 4 significant digits, for messages.
+      std::string
+      str(const double x)
+      {
+        std::ostringstream s;
+        s << std::setprecision(4) << (std::abs(x) < 1e-12 ? 0. : x);
+        return s.str();
+      }
 
       /// sin(t)/t, accurate near 0.
       double
@@ -203,6 +213,52 @@ namespace fdas
     }
 
     template <int dim>
+    double
+    Bell<dim>::max_curvature(const double u, const double v) const
+    {
+      if constexpr (dim == 3)
+        {
+          using namespace dealii;
+          // Fundamental forms by central differences in (u, v), which is a
+          // regular parametrization also at the apex.
+          const double e  = 1e-4;
+          const auto   S  = [&](const double a, const double b) {
+            return map_uvq(a, b, 1.);
+          };
+          const Point<3>     S0 = S(u, v);
+          const Tensor<1, 3> Su = (S(u + e, v) - S(u - e, v)) / (2 * e);
+          const Tensor<1, 3> Sv = (S(u, v + e) - S(u, v - e)) / (2 * e);
+          const Tensor<1, 3> Suu =
+            (S(u + e, v) - 2 * S0 + S(u - e, v)) / (e * e);
+          const Tensor<1, 3> Svv =
+            (S(u, v + e) - 2 * S0 + S(u, v - e)) / (e * e);
+          const Tensor<1, 3> Suv = (S(u + e, v + e) - S(u + e, v - e) -
+                                    S(u - e, v + e) + S(u - e, v - e)) /
+                                   (4 * e * e);
+          Tensor<1, 3> n = cross_product_3d(Su, Sv);
+          n /= n.norm();
+          Tensor<2, 2> I, II;
+          I[0][0]  = Su * Su;
+          I[0][1]  = I[1][0] = Su * Sv;
+          I[1][1]  = Sv * Sv;
+          II[0][0] = Suu * n;
+          II[0][1] = II[1][0] = Suv * n;
+          II[1][1] = Svv * n;
+          // Principal curvatures: eigenvalues of I^-1 II.
+          const Tensor<2, 2> W     = invert(I) * II;
+          const double       tr    = trace(W) / 2;
+          const double       disc  = std::sqrt(std::max(0., tr * tr - determinant(W)));
+          return std::max(std::abs(tr + disc), std::abs(tr - disc));
+        }
+      else
+        {
+          (void)u;
+          (void)v;
+          return 0;
+        }
+    }
+
+    template <int dim>
     void
     Bell<dim>::create_coarse_mesh(dealii::Triangulation<dim> &tria) const
     {
@@ -227,6 +283,27 @@ namespace fdas
                 }
           extruded.set_all_manifold_ids(numbers::flat_manifold_id);
 
+          // The inner surface folds where the thickness reaches the radius
+          // of curvature (cells then overlap without being inverted).
+          for (const auto &p : flat.get_vertices())
+            {
+              const double u = opening_angle * p[0], v = -opening_angle * p[1];
+              const double t = local_thickness(std::hypot(u, v), std::atan2(v, u));
+              const double kappa = max_curvature(u, v);
+              if (!(t * kappa < 1))
+                throw InputError(
+                  bell_path + "Thickness",
+                  "the local wall thickness " + str(t) +
+                    " reaches the radius of curvature " + str(1. / kappa) +
+                    " of the ellipsoid at the outer-surface point (" +
+                    str(map_uvq(u, v, 1.)[0]) + ", " +
+                    str(map_uvq(u, v, 1.)[1]) + ", " +
+                    str(map_uvq(u, v, 1.)[2]) + ")" +
+                    ", so the inner surface would fold over itself; reduce "
+                    "'Thickness' or 'Top thickening', or make the bell less "
+                    "curved there.");
+            }
+
           // The disk point (a, b) lies at (a, -b) in the x-z plane: with
           // q = c along +y this keeps the cells positively oriented (as in
           // 'disk').
@@ -240,13 +317,10 @@ namespace fdas
           for (const auto &cell : extruded.active_cell_iterators())
             if (!(cell->measure() > 0))
               throw InputError(bell_path + "Thickness",
-                               "the wall is too thick for the curvature of the "
-                               "ellipsoid (inner surface folds over itself near " +
-                                 dealii::Utilities::to_string(cell->center()[0]) +
-                                 ", " +
-                                 dealii::Utilities::to_string(cell->center()[1]) +
-                                 ", " +
-                                 dealii::Utilities::to_string(cell->center()[2]) +
+                               "inverted cell (the inner surface folds over "
+                               "itself) near (" + str(cell->center()[0]) +
+                                 ", " + str(cell->center()[1]) + ", " +
+                                 str(cell->center()[2]) +
                                  "); reduce 'Thickness' or 'Top thickening'.");
           tria.copy_triangulation(extruded);
         }

@@ -38,8 +38,9 @@ namespace fdas
       parse_parameters(dealii::ParameterHandler &prm) override;
 
       /// The mapped, extruded disk, all cells on level 0. Throws an InputError
-      /// if the thickness is so large relative to the curvature that cells
-      /// turn inside out.
+      /// if at some vertex the local thickness reaches the radius of
+      /// curvature of the outer surface (the inner surface would fold), or a
+      /// cell is inverted.
       void
       create_coarse_mesh(dealii::Triangulation<dim> &tria) const override;
 
@@ -69,6 +70,10 @@ namespace fdas
       /// The map from (u, v) = theta (cos phi, sin phi) and q, smooth at the apex.
       dealii::Point<dim>
       map_uvq(const double u, const double v, const double q) const;
+
+      /// Largest absolute principal curvature of the outer surface at (u, v).
+      double
+      max_curvature(const double u, const double v) const;
 
       dealii::Point<dim> center;
       double             R1 = 0.5, R2 = 0.25, R3 = 0.5;
