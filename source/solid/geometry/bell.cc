@@ -82,12 +82,16 @@ namespace fdas
                         "Parametric polar angle theta of the rim in degrees, "
                         "measured from the apex, in the parametrization "
                         "(R1 sin(theta) cos(phi), R2 cos(theta), R3 sin(theta) "
-                        "sin(phi)); 90 = half ellipsoid (the paper's bell).");
+                        "sin(phi)); 90 = half ellipsoid (the paper's bell). "
+                        "The rim (theta = opening angle) has boundary id 0.");
       prm.declare_entry("Thickness",
                         "0.03",
                         Patterns::Double(0),
                         "Thickness h of the bell wall (> 0), measured along the "
-                        "inward normal of the outer surface.");
+                        "inward normal of the outer surface. The outer surface "
+                        "(the ellipsoid) has boundary id 3, the inner "
+                        "(subumbrellar) surface id 2. Must stay below the local "
+                        "radius of curvature (checked).");
       prm.declare_entry("Top thickening",
                         "0",
                         Patterns::Double(0),
