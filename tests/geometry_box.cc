@@ -42,7 +42,7 @@ main(int argc, char **argv)
         if (face->at_boundary())
           {
             const Point<2> c = face->center();
-            const int expected = std::abs(c[0] - 1) < 1e-12 ? 0 :
+            const types::boundary_id expected = std::abs(c[0] - 1) < 1e-12 ? 0 :
                                  std::abs(c[0] - 3) < 1e-12 ? 1 :
                                  std::abs(c[1] + 0.5) < 1e-12 ? 2 : 3;
             ids_at_right_place &= (face->boundary_id() == expected);

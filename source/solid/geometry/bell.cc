@@ -150,6 +150,10 @@ namespace fdas
                          "must be > 0 when 'Top thickening' is positive.");
       n_refinements = prm.get_integer("Global refinements");
       n_layers      = prm.get_integer("Cells across thickness");
+      // For a bell of revolution the rim is at the same arc length for all phi.
+      axisymmetric_rim_length = -1;
+      if (R1 == R3)
+        axisymmetric_rim_length = arc_length(opening_angle, 0);
     }
 
     template <int dim>
@@ -177,11 +181,19 @@ namespace fdas
 
     template <int dim>
     double
+    Bell<dim>::rim_arc_length(const double phi) const
+    {
+      return axisymmetric_rim_length > 0 ? axisymmetric_rim_length :
+                                           arc_length(opening_angle, phi);
+    }
+
+    template <int dim>
+    double
     Bell<dim>::local_thickness(const double theta, const double phi) const
     {
       if (top_thickening == 0)
         return thickness;
-      const double s_t = thickened_fraction * arc_length(opening_angle, phi);
+      const double s_t = thickened_fraction * rim_arc_length(phi);
       const double s   = arc_length(theta, phi);
       if (s >= s_t)
         return thickness;
@@ -368,16 +380,16 @@ namespace fdas
                   converged = true;
                   break;
                 }
-              // Central differences: the map is smooth in (u, v, q).
+              // Forward differences: the map is smooth in (u, v, q); the
+              // Jacobian's O(eps) error only slows convergence to a rate
+              // of about eps per iteration, it does not affect the result.
               Tensor<2, 3> J;
-              const double eps = 1e-6;
+              const double eps = 1e-7;
               for (unsigned int j = 0; j < 3; ++j)
                 {
-                  Tensor<1, 3> wp = w, wm = w;
+                  Tensor<1, 3> wp = w;
                   wp[j] += eps;
-                  wm[j] -= eps;
-                  const Tensor<1, 3> dF =
-                    (residual(wp) - residual(wm)) / (2 * eps);
+                  const Tensor<1, 3> dF = (residual(wp) - F) / eps;
                   for (unsigned int i = 0; i < 3; ++i)
                     J[i][j] = dF[i];
                 }
@@ -409,7 +421,7 @@ namespace fdas
           const double phi   = std::atan2(w[1], w[0]);
           const double t     = local_thickness(theta, phi);
           b.s                = arc_length(theta, phi);
-          b.length           = arc_length(opening_angle, phi);
+          b.length           = rim_arc_length(phi);
           b.zeta             = w[2] * t;
           b.thickness        = t;
 

@@ -44,9 +44,11 @@ namespace fdas
       void
       create_coarse_mesh(dealii::Triangulation<dim> &tria) const override;
 
-      /// Inverts the mapping for (theta, phi, q): s = arc length on the outer
-      /// surface from the apex, zeta = q * t, tangent = meridional direction
-      /// away from the apex (e_x at the apex), normal = outward unit normal.
+      /// Inverts the mapping for (theta, phi, q) by Newton's method: s = arc
+      /// length on the outer surface from the apex, zeta = q * t, tangent =
+      /// meridional direction away from the apex (e_x at the apex), normal =
+      /// outward unit normal. Costs tens of microseconds per point: callers
+      /// should compute it once per reference point and keep it.
       BodyCoordinates<dim>
       body_coordinates(const dealii::Point<dim> &X) const override;
 
@@ -61,6 +63,10 @@ namespace fdas
       /// Meridional arc length of the outer surface from the apex to theta.
       double
       arc_length(const double theta, const double phi) const;
+
+      /// Arc length from the apex to the rim along the meridian phi.
+      double
+      rim_arc_length(const double phi) const;
 
       /// Local thickness at (theta, phi).
       double
@@ -78,6 +84,7 @@ namespace fdas
       dealii::Point<dim> center;
       double             R1 = 0.5, R2 = 0.25, R3 = 0.5;
       double             opening_angle      = M_PI / 2; // radians
+      double             axisymmetric_rim_length = -1; // cached if R1 == R3
       double             thickness          = 0.03;
       double             top_thickening     = 0;
       double             thickened_fraction = 0.5;
