@@ -129,21 +129,30 @@ namespace fdas
     Disk<dim>::body_coordinates(const dealii::Point<dim> &X) const
     {
       BodyCoordinates<dim> b;
-      const dealii::Tensor<1, dim> d = X - center;
-      const double r = (dim == 3 ? std::hypot(d[0], d[dim - 1]) : std::abs(d[0]));
-      b.s         = r;
-      b.length    = radius;
-      b.zeta      = d[1] + 0.5 * thickness;
-      b.thickness = thickness;
-      // At the centre the radial direction is undefined: use e_x.
-      if (r > 1e-12 * radius)
+      if constexpr (dim == 3)
         {
-          b.tangent[0]       = d[0] / r;
-          b.tangent[dim - 1] += (dim == 3 ? d[dim - 1] / r : 0.);
+          const dealii::Tensor<1, dim> d = X - center;
+          const double                 r = std::hypot(d[0], d[2]);
+          b.s         = r;
+          b.length    = radius;
+          b.zeta      = d[1] + 0.5 * thickness;
+          b.thickness = thickness;
+          // At the centre the radial direction is undefined: use e_x.
+          if (r > 1e-12 * radius)
+            {
+              b.tangent[0] = d[0] / r;
+              b.tangent[2] = d[2] / r;
+            }
+          else
+            b.tangent[0] = 1;
+          b.normal[1] = 1;
         }
       else
-        b.tangent[0] = 1;
-      b.normal[1] = 1;
+        {
+          (void)X;
+          throw InputError("Solid/Geometry",
+                           "the geometry 'disk' is 3D only; use 'box' in 2D.");
+        }
       return b;
     }
 
