@@ -9,6 +9,7 @@
 #include <fdas/solid/geometry/bell.h>
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,6 +20,15 @@ namespace fdas
     namespace
     {
       const std::string bell_path = "Solid/Geometry/bell/";
+
+      /// A number with 4 significant digits, for messages.
+      std::string
+      str(const double x)
+      {
+        std::ostringstream s;
+        s << std::setprecision(4) << (std::abs(x) < 1e-12 ? 0. : x);
+        return s.str();
+      }
 
       /// sin(t)/t, accurate near 0.
       double
@@ -72,12 +82,16 @@ namespace fdas
                         "Parametric polar angle theta of the rim in degrees, "
                         "measured from the apex, in the parametrization "
                         "(R1 sin(theta) cos(phi), R2 cos(theta), R3 sin(theta) "
-                        "sin(phi)); 90 = half ellipsoid (the paper's bell).");
+                        "sin(phi)); 90 = half ellipsoid (the paper's bell). "
+                        "The rim (theta = opening angle) has boundary id 0.");
       prm.declare_entry("Thickness",
                         "0.03",
                         Patterns::Double(0),
                         "Thickness h of the bell wall (> 0), measured along the "
-                        "inward normal of the outer surface.");
+                        "inward normal of the outer surface. The outer surface "
+                        "(the ellipsoid) has boundary id 3, the inner "
+                        "(subumbrellar) surface id 2. Must stay below the local "
+                        "radius of curvature (checked).");
       prm.declare_entry("Top thickening",
                         "0",
                         Patterns::Double(0),
@@ -136,6 +150,10 @@ namespace fdas
                          "must be > 0 when 'Top thickening' is positive.");
       n_refinements = prm.get_integer("Global refinements");
       n_layers      = prm.get_integer("Cells across thickness");
+      // For a bell of revolution the rim is at the same arc length for all phi.
+      axisymmetric_rim_length = -1;
+      if (R1 == R3)
+        axisymmetric_rim_length = arc_length(opening_angle, 0);
     }
 
     template <int dim>
@@ -163,11 +181,19 @@ namespace fdas
 
     template <int dim>
     double
+    Bell<dim>::rim_arc_length(const double phi) const
+    {
+      return axisymmetric_rim_length > 0 ? axisymmetric_rim_length :
+                                           arc_length(opening_angle, phi);
+    }
+
+    template <int dim>
+    double
     Bell<dim>::local_thickness(const double theta, const double phi) const
     {
       if (top_thickening == 0)
         return thickness;
-      const double s_t = thickened_fraction * arc_length(opening_angle, phi);
+      const double s_t = thickened_fraction * rim_arc_length(phi);
       const double s   = arc_length(theta, phi);
       if (s >= s_t)
         return thickness;
@@ -203,6 +229,52 @@ namespace fdas
     }
 
     template <int dim>
+    double
+    Bell<dim>::max_curvature(const double u, const double v) const
+    {
+      if constexpr (dim == 3)
+        {
+          using namespace dealii;
+          // Fundamental forms by central differences in (u, v), which is a
+          // regular parametrization also at the apex.
+          const double e  = 1e-4;
+          const auto   S  = [&](const double a, const double b) {
+            return map_uvq(a, b, 1.);
+          };
+          const Point<3>     S0 = S(u, v);
+          const Tensor<1, 3> Su = (S(u + e, v) - S(u - e, v)) / (2 * e);
+          const Tensor<1, 3> Sv = (S(u, v + e) - S(u, v - e)) / (2 * e);
+          const Tensor<1, 3> Suu =
+            (S(u + e, v) - 2 * S0 + S(u - e, v)) / (e * e);
+          const Tensor<1, 3> Svv =
+            (S(u, v + e) - 2 * S0 + S(u, v - e)) / (e * e);
+          const Tensor<1, 3> Suv = (S(u + e, v + e) - S(u + e, v - e) -
+                                    S(u - e, v + e) + S(u - e, v - e)) /
+                                   (4 * e * e);
+          Tensor<1, 3> n = cross_product_3d(Su, Sv);
+          n /= n.norm();
+          Tensor<2, 2> I, II;
+          I[0][0]  = Su * Su;
+          I[0][1]  = I[1][0] = Su * Sv;
+          I[1][1]  = Sv * Sv;
+          II[0][0] = Suu * n;
+          II[0][1] = II[1][0] = Suv * n;
+          II[1][1] = Svv * n;
+          // Principal curvatures: eigenvalues of I^-1 II.
+          const Tensor<2, 2> W     = invert(I) * II;
+          const double       tr    = trace(W) / 2;
+          const double       disc  = std::sqrt(std::max(0., tr * tr - determinant(W)));
+          return std::max(std::abs(tr + disc), std::abs(tr - disc));
+        }
+      else
+        {
+          (void)u;
+          (void)v;
+          return 0;
+        }
+    }
+
+    template <int dim>
     void
     Bell<dim>::create_coarse_mesh(dealii::Triangulation<dim> &tria) const
     {
@@ -227,6 +299,27 @@ namespace fdas
                 }
           extruded.set_all_manifold_ids(numbers::flat_manifold_id);
 
+          // The inner surface folds where the thickness reaches the radius
+          // of curvature (cells then overlap without being inverted).
+          for (const auto &p : flat.get_vertices())
+            {
+              const double u = opening_angle * p[0], v = -opening_angle * p[1];
+              const double t = local_thickness(std::hypot(u, v), std::atan2(v, u));
+              const double kappa = max_curvature(u, v);
+              if (!(t * kappa < 1))
+                throw InputError(
+                  bell_path + "Thickness",
+                  "the local wall thickness " + str(t) +
+                    " reaches the radius of curvature " + str(1. / kappa) +
+                    " of the ellipsoid at the outer-surface point (" +
+                    str(map_uvq(u, v, 1.)[0]) + ", " +
+                    str(map_uvq(u, v, 1.)[1]) + ", " +
+                    str(map_uvq(u, v, 1.)[2]) + ")" +
+                    ", so the inner surface would fold over itself; reduce "
+                    "'Thickness' or 'Top thickening', or make the bell less "
+                    "curved there.");
+            }
+
           // The disk point (a, b) lies at (a, -b) in the x-z plane: with
           // q = c along +y this keeps the cells positively oriented (as in
           // 'disk').
@@ -240,13 +333,10 @@ namespace fdas
           for (const auto &cell : extruded.active_cell_iterators())
             if (!(cell->measure() > 0))
               throw InputError(bell_path + "Thickness",
-                               "the wall is too thick for the curvature of the "
-                               "ellipsoid (inner surface folds over itself near " +
-                                 dealii::Utilities::to_string(cell->center()[0]) +
-                                 ", " +
-                                 dealii::Utilities::to_string(cell->center()[1]) +
-                                 ", " +
-                                 dealii::Utilities::to_string(cell->center()[2]) +
+                               "inverted cell (the inner surface folds over "
+                               "itself) near (" + str(cell->center()[0]) +
+                                 ", " + str(cell->center()[1]) + ", " +
+                                 str(cell->center()[2]) +
                                  "); reduce 'Thickness' or 'Top thickening'.");
           tria.copy_triangulation(extruded);
         }
@@ -290,16 +380,16 @@ namespace fdas
                   converged = true;
                   break;
                 }
-              // Central differences: the map is smooth in (u, v, q).
+              // Forward differences: the map is smooth in (u, v, q); the
+              // Jacobian's O(eps) error only slows convergence to a rate
+              // of about eps per iteration, it does not affect the result.
               Tensor<2, 3> J;
-              const double eps = 1e-6;
+              const double eps = 1e-7;
               for (unsigned int j = 0; j < 3; ++j)
                 {
-                  Tensor<1, 3> wp = w, wm = w;
+                  Tensor<1, 3> wp = w;
                   wp[j] += eps;
-                  wm[j] -= eps;
-                  const Tensor<1, 3> dF =
-                    (residual(wp) - residual(wm)) / (2 * eps);
+                  const Tensor<1, 3> dF = (residual(wp) - F) / eps;
                   for (unsigned int i = 0; i < 3; ++i)
                     J[i][j] = dF[i];
                 }
@@ -331,7 +421,7 @@ namespace fdas
           const double phi   = std::atan2(w[1], w[0]);
           const double t     = local_thickness(theta, phi);
           b.s                = arc_length(theta, phi);
-          b.length           = arc_length(opening_angle, phi);
+          b.length           = rim_arc_length(phi);
           b.zeta             = w[2] * t;
           b.thickness        = t;
 

@@ -38,14 +38,17 @@ namespace fdas
       parse_parameters(dealii::ParameterHandler &prm) override;
 
       /// The mapped, extruded disk, all cells on level 0. Throws an InputError
-      /// if the thickness is so large relative to the curvature that cells
-      /// turn inside out.
+      /// if at some vertex the local thickness reaches the radius of
+      /// curvature of the outer surface (the inner surface would fold), or a
+      /// cell is inverted.
       void
       create_coarse_mesh(dealii::Triangulation<dim> &tria) const override;
 
-      /// Inverts the mapping for (theta, phi, q): s = arc length on the outer
-      /// surface from the apex, zeta = q * t, tangent = meridional direction
-      /// away from the apex (e_x at the apex), normal = outward unit normal.
+      /// Inverts the mapping for (theta, phi, q) by Newton's method: s = arc
+      /// length on the outer surface from the apex, zeta = q * t, tangent =
+      /// meridional direction away from the apex (e_x at the apex), normal =
+      /// outward unit normal. Costs tens of microseconds per point: callers
+      /// should compute it once per reference point and keep it.
       BodyCoordinates<dim>
       body_coordinates(const dealii::Point<dim> &X) const override;
 
@@ -61,6 +64,10 @@ namespace fdas
       double
       arc_length(const double theta, const double phi) const;
 
+      /// Arc length from the apex to the rim along the meridian phi.
+      double
+      rim_arc_length(const double phi) const;
+
       /// Local thickness at (theta, phi).
       double
       local_thickness(const double theta, const double phi) const;
@@ -70,9 +77,14 @@ namespace fdas
       dealii::Point<dim>
       map_uvq(const double u, const double v, const double q) const;
 
+      /// Largest absolute principal curvature of the outer surface at (u, v).
+      double
+      max_curvature(const double u, const double v) const;
+
       dealii::Point<dim> center;
       double             R1 = 0.5, R2 = 0.25, R3 = 0.5;
       double             opening_angle      = M_PI / 2; // radians
+      double             axisymmetric_rim_length = -1; // cached if R1 == R3
       double             thickness          = 0.03;
       double             top_thickening     = 0;
       double             thickened_fraction = 0.5;
