@@ -11,7 +11,7 @@ namespace fdas
     namespace
     {
       const std::string alternating_path =
-        "Solid/Actuation/Stretch field/alternating surfaces/";
+        "Solid/Actuation/Stretch fields/alternating surfaces/";
     }
 
     template <int dim>

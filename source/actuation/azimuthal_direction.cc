@@ -15,7 +15,7 @@ namespace fdas
     void
     AzimuthalDirection<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      radial.path = "Solid/Actuation/Direction field/azimuthal/";
+      radial.path = "Solid/Actuation/Direction fields/azimuthal/";
       radial.parse_parameters(prm);
     }
 

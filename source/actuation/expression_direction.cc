@@ -11,7 +11,7 @@ namespace fdas
     namespace
     {
       const std::string expression_direction_path =
-        "Solid/Actuation/Direction field/expression/";
+        "Solid/Actuation/Direction fields/expression/";
     }
 
     template <int dim>

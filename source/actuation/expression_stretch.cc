@@ -11,7 +11,7 @@ namespace fdas
     namespace
     {
       const std::string expression_stretch_path =
-        "Solid/Actuation/Stretch field/expression/";
+        "Solid/Actuation/Stretch fields/expression/";
     }
 
     template <int dim>

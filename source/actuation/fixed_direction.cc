@@ -9,7 +9,7 @@ namespace fdas
   {
     namespace
     {
-      const std::string fixed_path = "Solid/Actuation/Direction field/fixed/";
+      const std::string fixed_path = "Solid/Actuation/Direction fields/fixed/";
     }
 
     template <int dim>
