@@ -1,12 +1,17 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
 
 #include <fdas/core/command_line.h>
 #include <fdas/core/input_error.h>
 #include <fdas/core/simulator.h>
 
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
 #include <fstream>
+#include <sstream>
 
 namespace fdas
 {
@@ -55,6 +60,36 @@ namespace fdas
       return out;
     }
 
+    // One entry: documentation, pattern, then "set name = default"; the
+    // result is itself a valid parameter file.
+    void
+    print_tree(const boost::property_tree::ptree &tree,
+               std::ostream                      &out,
+               const std::string                 &indent)
+    {
+      for (const auto &[name, node] : tree)
+        if (node.count("value") && node.count("pattern_description"))
+          {
+            std::istringstream doc(node.get<std::string>("documentation"));
+            std::string        paragraph;
+            while (std::getline(doc, paragraph))
+              for (const auto &line :
+                   dealii::Utilities::break_text_into_lines(paragraph, 76 - indent.size()))
+                out << indent << "# " << line << '\n';
+            out << indent << "# Pattern: " << node.get<std::string>("pattern_description")
+                << '\n'
+                << indent << "set " << name << " = " << node.get<std::string>("default_value")
+                << "\n\n";
+          }
+      for (const auto &[name, node] : tree)
+        if (!(node.count("value") && node.count("pattern_description")))
+          {
+            out << indent << "subsection " << name << "\n";
+            print_tree(node, out, indent + "  ");
+            out << indent << "end\n\n";
+          }
+    }
+
     template <int dim>
     void
     run_scene(const std::string &file)
@@ -86,8 +121,17 @@ namespace fdas
           {
             dealii::ParameterHandler prm;
             Simulator<2>::declare_parameters(prm);
+            std::stringstream json;
+            prm.print_parameters(json, dealii::ParameterHandler::JSON);
+            boost::property_tree::ptree tree;
+            boost::property_tree::read_json(json, tree);
             if (root)
-              prm.print_parameters(out, dealii::ParameterHandler::PRM);
+              {
+                out << "# fdas: every parameter with its documentation, pattern and default.\n"
+                       "# Plugin names come from the registries; each plugin has its own\n"
+                       "# subsection named after it. This listing is a valid .prm file.\n\n";
+                print_tree(tree, out, "");
+              }
             return 0;
           }
         if (!std::ifstream(arg))
