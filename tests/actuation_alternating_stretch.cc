@@ -131,7 +131,7 @@ main(int argc, char **argv)
           make_plugin<StretchField<2>>("alternating surfaces", bad);
         });
         deallog << m << std::endl;
-        check(m.find("Solid/Actuation/Stretch field/alternating surfaces/") !=
+        check(m.find("Solid/Actuation/Stretch fields/alternating surfaces/") !=
                 std::string::npos,
               bad);
       }

@@ -192,7 +192,7 @@ main(int argc, char **argv)
           [&] { make_plugin<DirectionField<3>>(name, setting); });
         deallog << name << ": " << m.substr(0, m.find(':', m.find("':") + 2))
                 << std::endl;
-        check(m.find("Solid/Actuation/Direction field/" + name + "/") !=
+        check(m.find("Solid/Actuation/Direction fields/" + name + "/") !=
                 std::string::npos,
               name + " " + setting);
       }

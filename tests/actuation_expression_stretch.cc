@@ -75,7 +75,7 @@ main(int argc, char **argv)
       const std::string e = expect_exception<fdas::InputError>(
         [&] { make_plugin<StretchField<2>>("expression", s); });
       deallog << e.substr(0, e.find("':") + 2) << std::endl;
-      check(e.find("Solid/Actuation/Stretch field/expression/") !=
+      check(e.find("Solid/Actuation/Stretch fields/expression/") !=
               std::string::npos,
             s);
     }

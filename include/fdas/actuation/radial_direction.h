@@ -62,7 +62,7 @@ namespace fdas
       }
 
       /// Which subsection path the InputErrors name (set by AzimuthalDirection).
-      std::string path = "Solid/Actuation/Direction field/radial/";
+      std::string path = "Solid/Actuation/Direction fields/radial/";
 
     private:
       dealii::Point<dim>   axis_point;
