@@ -21,7 +21,8 @@ namespace fdas
                         "false",
                         dealii::Patterns::Bool(),
                         "Also report the largest first Piola stress |P| over the "
-                        "Gauss points (costs about one residual assembly).");
+                        "Gauss points and the volume-averaged Cauchy stress "
+                        "sigma_xx, sigma_xy, ... (costs about one residual assembly).");
     }
 
     template <int dim>
@@ -51,7 +52,13 @@ namespace fdas
       stats.add_value("min_det_F", d.min_J);
       stats.add_value("max_elastic_strain", d.max_elastic_strain);
       if (stress_statistics)
-        stats.add_value("max_stress", d.max_stress);
+        {
+          stats.add_value("max_stress", d.max_stress);
+          for (unsigned int i = 0; i < dim; ++i)
+            for (unsigned int j = i; j < dim; ++j)
+              stats.add_value(std::string("sigma_") + axes[i] + axes[j],
+                              d.mean_stress[i * dim + j]);
+        }
       stats.add_value("newton_iterations", solid->last_newton_iterations());
 
       for (const auto &[name, value] : {std::make_pair("elastic energy", d.elastic_energy),

@@ -1,3 +1,4 @@
+#include <deal.II/base/function_parser.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -63,6 +64,18 @@ namespace fdas
                           Patterns::List(Patterns::Integer(0, 255), 0),
                           "Boundary ids whose displacement is held at zero "
                           "(see the geometry's boundary ids).");
+        prm.declare_entry("Prescribed boundary ids",
+                          "",
+                          Patterns::List(Patterns::Integer(0, 255), 0),
+                          "Boundary ids whose displacement follows 'Prescribed "
+                          "displacement'.");
+        prm.declare_entry("Prescribed displacement",
+                          "0; 0; 0",
+                          Patterns::Anything(),
+                          "Displacement on the prescribed boundary ids: dim "
+                          "expressions in x, y, z (reference coordinates) and t, "
+                          "separated by ';' (deal.II FunctionParser syntax; the "
+                          "first dim are used).");
         prm.declare_entry(
           "Pin rigid body modes",
           "false",
@@ -145,6 +158,44 @@ namespace fdas
                Utilities::split_string_list(prm.get("Clamped boundary ids"))))
           clamped_ids.insert(static_cast<types::boundary_id>(id));
         pin_rigid_modes = prm.get_bool("Pin rigid body modes");
+        for (const int id : Utilities::string_to_int(
+               Utilities::split_string_list(prm.get("Prescribed boundary ids"))))
+          {
+            if (clamped_ids.count(id))
+              throw InputError("Solid/Prescribed boundary ids",
+                               "boundary id " + std::to_string(id) +
+                                 " is also clamped; list it in one of the two");
+            prescribed_ids.insert(static_cast<types::boundary_id>(id));
+          }
+        if (!prescribed_ids.empty())
+          {
+            auto expressions =
+              Utilities::split_string_list(prm.get("Prescribed displacement"), ';');
+            if (expressions.size() < dim)
+              throw InputError("Solid/Prescribed displacement",
+                               "needs " + std::to_string(dim) +
+                                 " expressions separated by ';'");
+            expressions.resize(dim);
+            prescribed_displacement = std::make_unique<FunctionParser<dim>>(dim);
+            try
+              {
+                prescribed_displacement->initialize(
+                  FunctionParser<dim>::default_variable_names() + ",t",
+                  expressions,
+                  std::map<std::string, double>(),
+                  true);
+              }
+            catch (...)
+              {
+                throw InputError("Solid/Prescribed displacement",
+                                 "cannot parse '" + prm.get("Prescribed displacement") +
+                                   "'; use expressions in x, y, z and t");
+              }
+            if (pin_rigid_modes)
+              throw InputError("Solid/Pin rigid body modes",
+                               "the body is already held by 'Prescribed boundary "
+                               "ids'; set one of the two");
+          }
         if (pin_rigid_modes && !clamped_ids.empty())
           throw InputError("Solid/Pin rigid body modes",
                            "the body is already held by 'Clamped boundary ids'; "
@@ -229,6 +280,11 @@ namespace fdas
             if (cell->face(f)->at_boundary())
               mesh_ids.insert(cell->face(f)->boundary_id());
         }
+      for (const auto id : prescribed_ids)
+        if (mesh_ids.count(id) == 0)
+          throw InputError("Solid/Prescribed boundary ids",
+                           "boundary id " + std::to_string(id) +
+                             " does not exist on this mesh");
       for (const auto id : clamped_ids)
         if (mesh_ids.count(id) == 0)
           {
@@ -286,7 +342,11 @@ namespace fdas
     {
       constraints.clear();
       constraints.reinit(locally_relevant);
-      for (const auto id : clamped_ids)
+      // Clamped and prescribed dofs: the Newton increments vanish there; the
+      // prescribed values are set on the iterate before each solve.
+      std::set<types::boundary_id> held = clamped_ids;
+      held.insert(prescribed_ids.begin(), prescribed_ids.end());
+      for (const auto id : held)
         VectorTools::interpolate_boundary_values(dof_handler,
                                                  id,
                                                  Functions::ZeroFunction<dim>(dim),
@@ -689,6 +749,18 @@ namespace fdas
             break;
         }
       u = (integrator == TimeIntegrator::quasi_static) ? u_old : u_predicted;
+      if (prescribed_displacement)
+        {
+          prescribed_displacement->set_time(t_new);
+          std::map<types::global_dof_index, double> values;
+          for (const auto id : prescribed_ids)
+            VectorTools::interpolate_boundary_values(
+              mapping, dof_handler, id, *prescribed_displacement, values);
+          for (const auto &[dof, value] : values)
+            if (locally_owned.is_element(dof))
+              u[dof] = value;
+          u.compress(VectorOperation::insert);
+        }
       newton_solve(step, t_new);
 
       switch (integrator)
@@ -741,6 +813,8 @@ namespace fdas
       std::vector<double>              com(dim, 0.), vcom(dim, 0.);
       double                           min_J = std::numeric_limits<double>::max();
       MaterialModel::Response<dim>     r_dist, r_vol;
+      std::vector<double>              stress_integral(dim * dim, 0.);
+      double                           current_volume = 0;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -766,7 +840,14 @@ namespace fdas
                                        MaterialModel::EnergyPart::distortional, false, r_dist);
                     material->evaluate(F, fa.Fa_inverse, fa.det_Fa, cell->material_id(),
                                        MaterialModel::EnergyPart::volumetric, false, r_vol);
-                    d.max_stress = std::max(d.max_stress, (r_dist.P + r_vol.P).norm());
+                    const Tensor<2, dim> P = r_dist.P + r_vol.P;
+                    d.max_stress = std::max(d.max_stress, P.norm());
+                    // Volume average over the current configuration: sigma J = P F^T.
+                    const Tensor<2, dim> tau = P * transpose(F);
+                    for (unsigned int i = 0; i < dim; ++i)
+                      for (unsigned int j = 0; j < dim; ++j)
+                        stress_integral[i * dim + j] += tau[i][j] * JxW;
+                    current_volume += determinant(F) * JxW;
                   }
                 d.strain_energy +=
                   0.5 * G * (scalar_product(Fe, Fe) - dim) * fa.det_Fa * JxW;
@@ -794,6 +875,14 @@ namespace fdas
       d.min_J          = Utilities::MPI::min(min_J, mpi_communicator);
       d.max_elastic_strain = Utilities::MPI::max(d.max_elastic_strain, mpi_communicator);
       d.max_stress         = Utilities::MPI::max(d.max_stress, mpi_communicator);
+      if (with_stress)
+        {
+          Utilities::MPI::sum(stress_integral, mpi_communicator, stress_integral);
+          current_volume = Utilities::MPI::sum(current_volume, mpi_communicator);
+          for (auto &v : stress_integral)
+            v /= current_volume;
+          d.mean_stress = stress_integral;
+        }
       Utilities::MPI::sum(com, mpi_communicator, com);
       Utilities::MPI::sum(vcom, mpi_communicator, vcom);
       const double m = (d.mass > 0 ? d.mass : d.volume);

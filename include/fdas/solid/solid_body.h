@@ -2,6 +2,7 @@
 #define fdas_solid_solid_body_h
 
 #include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/distributed/tria.h>
@@ -57,6 +58,8 @@ namespace fdas
       double max_elastic_strain = 0;
       /// Largest |P| (Frobenius) at the Gauss points, if requested.
       double max_stress = 0;
+      /// Cauchy stress averaged over the current volume (row major), if requested.
+      std::vector<double> mean_stress;
     };
 
     /**
@@ -172,7 +175,8 @@ namespace fdas
       std::unique_ptr<MaterialModel::Interface<dim>> material;
       Actuation::ActiveStrain<dim>                   active_strain;
       double                                         density_ratio = 1;
-      std::set<dealii::types::boundary_id>           clamped_ids;
+      std::set<dealii::types::boundary_id>           clamped_ids, prescribed_ids;
+      std::unique_ptr<dealii::FunctionParser<dim>>   prescribed_displacement;
       bool                                           pin_rigid_modes = false;
       TimeIntegrator                                 integrator = TimeIntegrator::implicit;
       double       newton_rel_tol = 1e-10, newton_abs_tol = 1e-12;
