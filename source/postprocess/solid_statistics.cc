@@ -60,6 +60,7 @@ namespace fdas
                               d.mean_stress[i * dim + j]);
         }
       stats.add_value("newton_iterations", solid->last_newton_iterations());
+      stats.add_value("substeps", solid->last_substeps());
 
       for (const auto &[name, value] : {std::make_pair("elastic energy", d.elastic_energy),
                                         std::make_pair("kinetic energy", d.kinetic_energy)})

@@ -122,6 +122,13 @@ namespace fdas
                           "25",
                           Patterns::Integer(1),
                           "A step that needs more stops the run with a diagnosis.");
+        prm.declare_entry("Maximum step halvings",
+                          "4",
+                          Patterns::Integer(0, 20),
+                          "A time step whose Newton iteration fails is retried as "
+                          "two half steps, recursively up to this depth (0: stop at "
+                          "the first failure). The statistics column 'substeps' "
+                          "shows where this happened.");
         prm.declare_entry("Line search",
                           "true",
                           Patterns::Bool(),
@@ -229,6 +236,7 @@ namespace fdas
         newton_abs_tol        = prm.get_double("Newton absolute tolerance");
         newton_max_iterations = prm.get_integer("Newton maximum iterations");
         line_search           = prm.get_bool("Line search");
+        max_step_halvings     = prm.get_integer("Maximum step halvings");
         linear_solver         = prm.get("Linear solver");
         prm.leave_subsection();
       }
@@ -563,6 +571,9 @@ namespace fdas
 
       // Inertia and body force: r += c M (u - u_pred) - f; the potential
       // whose gradient r is gets the matching terms (line-search merit).
+      // Scale of the terms that make up the residual: it cannot be resolved
+      // below round-off of the largest of them.
+      residual_scale = std::max(residual.l2_norm(), body_force.l2_norm());
       residual.add(-1., body_force);
       energy = Utilities::MPI::sum(energy, mpi_communicator) - (body_force * u_owned);
       if (inertia_coefficient != 0)
@@ -571,6 +582,7 @@ namespace fdas
           tmp -= u_predicted;
           mass.vmult(prod, tmp);
           residual.add(inertia_coefficient, prod);
+          residual_scale = std::max(residual_scale, inertia_coefficient * prod.l2_norm());
           energy += 0.5 * inertia_coefficient * (tmp * prod);
           if (want_tangent)
             tangent.add(inertia_coefficient, mass);
@@ -663,7 +675,7 @@ namespace fdas
           if (first_norm < 0)
             first_norm = norm;
           if (norm <= newton_abs_tol || norm <= newton_rel_tol * first_norm ||
-              last_update <= position_tolerance)
+              norm <= 1e-13 * residual_scale || last_update <= position_tolerance)
             break;
           if (newton_iterations >= newton_max_iterations)
             fail("Newton did not converge in " +
@@ -715,6 +727,54 @@ namespace fdas
     void
     SolidBody<dim>::advance(const unsigned int step, const double t_new, const double dt)
     {
+      substeps_last_step = 0;
+      advance_with_halving(step, t_new, dt, 0);
+    }
+
+    template <int dim>
+    void
+    SolidBody<dim>::advance_with_halving(const unsigned int step,
+                                         const double       t_new,
+                                         const double       dt,
+                                         const unsigned int depth)
+    {
+      // A failed step is retried as two half steps (recursively), so a sudden
+      // actuation or a stiff transient costs more work instead of a stop.
+      const TrilinosWrappers::MPI::Vector saved_u(u_old), saved_v(velocity),
+        saved_a(acceleration);
+      const bool saved_first = first_step;
+      try
+        {
+          advance_single(step, t_new, dt);
+          ++substeps_last_step;
+        }
+      catch (const NumericalError &e)
+        {
+          if (depth >= max_step_halvings)
+            {
+              if (max_step_halvings == 0)
+                throw;
+              throw NumericalError(step,
+                                   t_new,
+                                   std::string("even after ") +
+                                     std::to_string(max_step_halvings) +
+                                     " halvings of the time step (to " + sci(dt) +
+                                     "): " + e.description());
+            }
+          u_old        = saved_u;
+          u            = saved_u;
+          velocity     = saved_v;
+          acceleration = saved_a;
+          first_step   = saved_first;
+          advance_with_halving(step, t_new - 0.5 * dt, 0.5 * dt, depth + 1);
+          advance_with_halving(step, t_new, 0.5 * dt, depth + 1);
+        }
+    }
+
+    template <int dim>
+    void
+    SolidBody<dim>::advance_single(const unsigned int step, const double t_new, const double dt)
+    {
       current_dt = dt;
       update_active_strain(t_new);
       switch (integrator)
@@ -724,10 +784,11 @@ namespace fdas
             u_predicted         = u_old;
             break;
           case TimeIntegrator::implicit:
+            // u_pred = u^n + dt v^n, v^n = (u^n - u^(n-1))/dt_(n-1): the paper's
+            // 2 u^n - u^(n-1) for a constant step, and valid for half steps.
             inertia_coefficient = 1. / (dt * dt);
             u_predicted         = u_old;
-            u_predicted *= 2.;
-            u_predicted -= u_older;
+            u_predicted.add(dt, velocity);
             break;
           case TimeIntegrator::newmark:
             if (first_step)

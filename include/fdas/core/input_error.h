@@ -43,8 +43,19 @@ namespace fdas
                    const double       time,
                    const std::string &message)
       : std::runtime_error("Numerical failure at step " + std::to_string(step) +
-                           ", time " + std::to_string(time) + ": " + message)
+                           ", time " + short_string(time) + ": " + message)
+      , what_failed(message)
     {}
+
+    /// The description without step and time.
+    const std::string &
+    description() const
+    {
+      return what_failed;
+    }
+
+  private:
+    std::string what_failed;
   };
 
   /// A benchmark value outside the tolerance its scene states.

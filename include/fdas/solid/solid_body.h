@@ -107,6 +107,13 @@ namespace fdas
                    const unsigned int output_index,
                    const double       time) const;
 
+      /// Sub-steps the last step needed (1 unless a step was halved).
+      unsigned int
+      last_substeps() const
+      {
+        return substeps_last_step;
+      }
+
       /// Newton iterations of the last step.
       unsigned int
       last_newton_iterations() const
@@ -150,6 +157,17 @@ namespace fdas
       void
       update_active_strain(const double t);
 
+      /// One step; on failure retried as two half steps, up to the limit.
+      void
+      advance_with_halving(const unsigned int step,
+                           const double       t_new,
+                           const double       dt,
+                           const unsigned int depth);
+
+      /// One step of the time integrator from t_new - dt to t_new.
+      void
+      advance_single(const unsigned int step, const double t_new, const double dt);
+
       void
       solve_linear(dealii::TrilinosWrappers::MPI::Vector &du,
                    const dealii::TrilinosWrappers::MPI::Vector &rhs);
@@ -181,6 +199,8 @@ namespace fdas
       TimeIntegrator                                 integrator = TimeIntegrator::implicit;
       double       newton_rel_tol = 1e-10, newton_abs_tol = 1e-12;
       unsigned int newton_max_iterations = 25;
+      unsigned int max_step_halvings     = 4;
+      unsigned int substeps_last_step    = 0;
       bool         line_search = true;
       std::string  linear_solver = "direct";
       dealii::Tensor<1, dim> gravity;
@@ -201,6 +221,7 @@ namespace fdas
       double       current_dt        = 0;
       double       body_diameter     = 1;
       double       potential         = 0;
+      double       residual_scale    = 0;
       mutable std::map<std::array<double, dim>,
                        std::pair<typename dealii::DoFHandler<dim>::active_cell_iterator,
                                  dealii::Point<dim>>>
