@@ -1,0 +1,247 @@
+#ifndef fdas_fluid_navier_stokes_solver_h
+#define fdas_fluid_navier_stokes_solver_h
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/tensor.h>
+
+#include <fdas/fluid/grid.h>
+#include <fdas/fluid/separable_solver.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fdas
+{
+  namespace Fluid
+  {
+    /// What a face of the fluid box is.
+    enum class BoundaryType
+    {
+      /// Paired with the opposite face.
+      periodic,
+      /// Prescribed velocity g(x, t) (no-slip wall, moving lid, inflow).
+      velocity,
+      /// Zero normal derivative of the velocity, pressure p = 0 on the face.
+      outflow
+    };
+
+    /**
+     * Incompressible Navier-Stokes (density 1, viscosity 1/Re) on a MAC
+     * staggered grid (u_c on the faces normal to axis c, p at cell centres),
+     * in a frame that moves with velocity U(t):
+     *   du/dt + div((u - U) u) = -grad p + (1/Re) lap u + f,   div u = 0.
+     * One step: Adams-Bashforth 2 convection (Euler on the first step),
+     * Crank-Nicolson viscosity solved directly (FFT per axis, a tridiagonal
+     * solve across one wall per component), an incremental pressure
+     * projection in rotational form whose Poisson problem is the exact
+     * discrete div grad, solved by FFTW transforms matched to each axis's
+     * boundary pair, so that div u^{n+1} is at round-off.
+     *
+     * Usage: declare_parameters(prm); (read prm); parse_parameters(prm);
+     * set_initial_velocity(u0); [set_initial_pressure(p0)]; then per step
+     * fill body_force(c) if needed and call step().
+     */
+    template <int dim>
+    class NavierStokesSolver
+    {
+    public:
+      /// @p comm: the fluid runs on one rank in this version (see doc/fluid.md).
+      explicit NavierStokesSolver(const MPI_Comm comm = MPI_COMM_WORLD);
+
+      /// Declares the subsection "Fluid" (grid, boundaries, time stepping).
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      /// Reads subsection "Fluid", checks it (InputError) and sets up grid, fields, plans.
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      /// Samples @p u0 (dim components, lab coordinates, at time()) on the faces.
+      void
+      set_initial_velocity(const dealii::Function<dim> &u0);
+
+      /// Samples @p p0 at the cell centres (the pressure at t - dt/2 of the first step).
+      void
+      set_initial_pressure(const dealii::Function<dim> &p0);
+
+      /// Replaces the "Frame velocity" expression by a fixed value (the coupling's U).
+      void
+      set_frame_velocity(const dealii::Tensor<1, dim> &U);
+
+      /// The frame velocity that the next step uses.
+      dealii::Tensor<1, dim>
+      frame_velocity() const;
+
+      /**
+       * Body force on the lattice of component @p c, added in the predictor
+       * of every following step until clear_body_force(); the coupling
+       * spreads the multiplier into it.
+       */
+      std::vector<double> &
+      body_force(const unsigned int c)
+      {
+        return comp[c].force;
+      }
+
+      /// Sets the body-force fields to zero.
+      void
+      clear_body_force();
+
+      /// Advances one step; returns the step size. Throws NumericalError on CFL or NaN.
+      double
+      step();
+
+      /// Velocity component @p c (with ghost values), on lattice(c).
+      const std::vector<double> &
+      velocity(const unsigned int c) const
+      {
+        return comp[c].u;
+      }
+
+      /// Writable velocity component (call update_ghosts() after changing it).
+      std::vector<double> &
+      velocity(const unsigned int c)
+      {
+        return comp[c].u;
+      }
+
+      /// Pressure at t^{n+1/2} on lattice(dim) (cell centres, with ghosts).
+      const std::vector<double> &
+      pressure() const
+      {
+        return p;
+      }
+
+      /// Lattice of velocity component @p c, or of the pressure for @p c == dim.
+      Lattice<dim>
+      lattice(const unsigned int c) const;
+
+      /// Logical range [begin, end) of the unknowns of component @p c along axis @p a.
+      std::pair<int, int>
+      unknown_range(const unsigned int c, const unsigned int a) const
+      {
+        return {comp[c].begin[a], comp[c].end[a]};
+      }
+
+      /// Refills boundary values and ghost layers (after writing velocity()).
+      void
+      update_ghosts();
+
+      /// Maximum over cells of |div u| times h divided by max |u| (relative divergence).
+      double
+      relative_divergence() const;
+
+      /// The grid (spacing, cells, moving origin).
+      const Grid<dim> &
+      grid() const
+      {
+        return the_grid;
+      }
+
+      /// Current time.
+      double
+      time() const
+      {
+        return t;
+      }
+
+      /// Number of steps taken.
+      unsigned int
+      step_number() const
+      {
+        return n_steps;
+      }
+
+      /// Size of the last step.
+      double
+      time_step() const
+      {
+        return dt_last;
+      }
+
+      /// CFL number dt * sum_a max|u_a - U_a| / h of the last step.
+      double
+      cfl() const
+      {
+        return cfl_last;
+      }
+
+      /// Reynolds number.
+      double
+      reynolds_number() const
+      {
+        return Re;
+      }
+
+      /// The type of face @p f (0: x-, 1: x+, 2: y-, ...).
+      BoundaryType
+      boundary_type(const unsigned int f) const
+      {
+        return face_type[f];
+      }
+
+    private:
+      /// How the ghost values of a component are made on one side of one axis.
+      enum class Closure
+      {
+        periodic,
+        face_dirichlet,  // normal component prescribed on the face
+        face_neumann,    // normal component, zero normal derivative (outflow)
+        cell_quadratic,  // tangential, prescribed: quadratic through the wall value
+        cell_linear,     // tangential, prescribed: linear (2nd tangential wall in 3D)
+        cell_neumann     // tangential, zero normal derivative (outflow)
+      };
+
+      struct Component
+      {
+        Lattice<dim>                                 lat;
+        std::array<int, dim>                         begin, end;
+        std::array<std::array<Closure, 2>, dim>      closure;
+        std::vector<double>                          u, conv, conv_old, force;
+        std::array<std::vector<double>, 2 * dim>     wall;
+        SeparableSolver<dim>                         solver;
+      };
+
+      void
+      setup();
+      void
+      compute_wall_values(const unsigned int c, const double time);
+      void
+      fill_ghosts(const unsigned int c);
+      void
+      fill_pressure_ghosts(std::vector<double> &q) const;
+      std::string
+      face_name(const unsigned int f) const;
+
+      MPI_Comm                                                  mpi_comm;
+      Grid<dim>                                                 the_grid;
+      double                                                    Re      = 100;
+      double                                                    dt_max  = 1e-3;
+      double                                                    cfl_target = 0;
+      double                                                    cfl_bound  = 0.6;
+      unsigned int                                              fftw_flags = FFTW_MEASURE;
+      std::array<BoundaryType, 2 * dim>                         face_type;
+      std::array<std::unique_ptr<dealii::FunctionParser<dim>>, 2 * dim> face_velocity;
+      std::unique_ptr<dealii::FunctionParser<dim>>              frame_function, force_function;
+      bool                                                      has_force_function = false;
+      bool                                                      frame_fixed        = false;
+      dealii::Tensor<1, dim>                                    frame_value;
+
+      std::array<Component, dim>                                comp;
+      Lattice<dim>                                              plat;
+      std::vector<double>                                       p, phi, div;
+      std::array<std::array<Closure, 2>, dim>                   pclosure;
+      SeparableSolver<dim>                                      poisson;
+
+      double       t = 0, dt_last = 0, dt_old = 0, cfl_last = 0;
+      unsigned int n_steps = 0;
+    };
+  } // namespace Fluid
+} // namespace fdas
+
+#endif

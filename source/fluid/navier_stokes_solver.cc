@@ -1,0 +1,891 @@
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/utilities.h>
+
+#include <fdas/core/input_error.h>
+#include <fdas/fluid/navier_stokes_solver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace fdas
+{
+  namespace Fluid
+  {
+    namespace
+    {
+      // Calls f(l) for every logical multi-index in [lo, hi), x fastest.
+      template <int dim, typename F>
+      inline void
+      for_range(const std::array<int, dim> &lo, const std::array<int, dim> &hi, F &&f)
+      {
+        std::array<int, dim> l;
+        if constexpr (dim == 2)
+          {
+            for (l[1] = lo[1]; l[1] < hi[1]; ++l[1])
+              for (l[0] = lo[0]; l[0] < hi[0]; ++l[0])
+                f(l);
+          }
+        else
+          {
+            for (l[2] = lo[2]; l[2] < hi[2]; ++l[2])
+              for (l[1] = lo[1]; l[1] < hi[1]; ++l[1])
+                for (l[0] = lo[0]; l[0] < hi[0]; ++l[0])
+                  f(l);
+          }
+      }
+
+      // Calls f(line, base, l) for every grid line along axis d of the whole
+      // stored lattice: base is the storage index of logical l[d] = 0, l holds
+      // the logical indices of the other axes.
+      template <int dim, typename F>
+      inline void
+      for_lines(const Lattice<dim> &L, const unsigned int d, F &&f)
+      {
+        std::array<int, dim> lo, hi;
+        for (unsigned int a = 0; a < dim; ++a)
+          {
+            lo[a] = -int(L.n_ghost);
+            hi[a] = int(L.n_stored[a]) - int(L.n_ghost);
+          }
+        lo[d] = 0;
+        hi[d] = 1;
+        std::size_t line = 0;
+        for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) { f(line++, L.index(l), l); });
+      }
+
+      const char *axis_names = "xyz";
+
+      std::string
+      expression_default(const int dim)
+      {
+        return dim == 2 ? "0; 0" : "0; 0; 0";
+      }
+
+      std::string
+      variables(const int dim)
+      {
+        return dim == 2 ? "x,y,t" : "x,y,z,t";
+      }
+
+      // 1D second difference along one axis: unknown range and its fast solver.
+      struct AxisSetup
+      {
+        AxisOperator op;
+        int          begin = 0, end = 0;
+      };
+
+      enum class Side
+      {
+        dirichlet,
+        neumann,
+        periodic
+      };
+
+      AxisSetup
+      make_axis(const unsigned int n, const Side low, const Side high, const bool face,
+                const bool tridiagonal, const bool quadratic, const double h)
+      {
+        AxisSetup         s;
+        AxisOperator     &op  = s.op;
+        const double      ih2 = 1.0 / (h * h);
+        const double      pi  = M_PI;
+        auto eig = [&](const unsigned int m, const auto &theta) {
+          op.n = m;
+          op.eigenvalues.resize(m);
+          for (unsigned int k = 0; k < m; ++k)
+            op.eigenvalues[k] = -(2.0 - 2.0 * std::cos(theta(k))) * ih2;
+        };
+        if (low == Side::periodic)
+          {
+            eig(n, [&](unsigned int k) { return 2 * pi * k / n; });
+            op.forward       = FFTW_R2HC;
+            op.backward      = FFTW_HC2R;
+            op.normalization = n;
+            s.begin          = 0;
+            s.end            = n;
+            return s;
+          }
+        const bool lD = (low == Side::dirichlet), hD = (high == Side::dirichlet);
+        op.normalization = 2.0 * n;
+        if (face)
+          {
+            // Vertex-centred along the axis: Dirichlet faces are not unknowns.
+            if (lD && hD)
+              {
+                eig(n - 1, [&](unsigned int k) { return pi * (k + 1.0) / n; });
+                op.forward = op.backward = FFTW_RODFT00;
+                s.begin = 1, s.end = n;
+              }
+            else if (lD && !hD)
+              {
+                eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
+                op.forward = FFTW_RODFT01, op.backward = FFTW_RODFT10;
+                s.begin = 1, s.end = n + 1;
+              }
+            else if (!lD && hD)
+              {
+                eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
+                op.forward = FFTW_REDFT01, op.backward = FFTW_REDFT10;
+                s.begin = 0, s.end = n;
+              }
+            else
+              {
+                eig(n + 1, [&](unsigned int k) { return pi * double(k) / n; });
+                op.forward = op.backward = FFTW_REDFT00;
+                s.begin = 0, s.end = n + 1;
+              }
+            return s;
+          }
+        s.begin = 0;
+        s.end   = n;
+        if (tridiagonal)
+          {
+            // Cell-centred, quadratic (or linear) wall closure: not a trig
+            // eigenbasis, so this axis is solved by the Thomas algorithm.
+            op.tridiagonal = true;
+            op.n           = n;
+            op.lower.assign(n, ih2);
+            op.upper.assign(n, ih2);
+            op.diag.assign(n, -2 * ih2);
+            const double dq = quadratic ? -4.0 : -3.0, oq = quadratic ? 4.0 / 3.0 : 1.0;
+            op.diag[0]     = (lD ? dq : -1.0) * ih2;
+            op.upper[0]    = (lD ? oq : 1.0) * ih2;
+            op.diag[n - 1] = (hD ? dq : -1.0) * ih2;
+            op.lower[n - 1] = (hD ? oq : 1.0) * ih2;
+            op.lower[0]     = 0;
+            op.upper[n - 1] = 0;
+            return s;
+          }
+        if (lD && hD)
+          {
+            eig(n, [&](unsigned int k) { return pi * (k + 1.0) / n; });
+            op.forward = FFTW_RODFT10, op.backward = FFTW_RODFT01;
+          }
+        else if (lD && !hD)
+          {
+            eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
+            op.forward = op.backward = FFTW_RODFT11;
+          }
+        else if (!lD && hD)
+          {
+            eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
+            op.forward = op.backward = FFTW_REDFT11;
+          }
+        else
+          {
+            eig(n, [&](unsigned int k) { return pi * double(k) / n; });
+            op.forward = FFTW_REDFT10, op.backward = FFTW_REDFT01;
+          }
+        return s;
+      }
+    } // namespace
+
+
+    template <int dim>
+    NavierStokesSolver<dim>::NavierStokesSolver(const MPI_Comm comm)
+      : mpi_comm(comm)
+    {
+      face_type.fill(BoundaryType::periodic);
+    }
+
+
+    template <int dim>
+    std::string
+    NavierStokesSolver<dim>::face_name(const unsigned int f) const
+    {
+      return std::string("Boundary ") + axis_names[f / 2] + (f % 2 == 0 ? "-" : "+");
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii;
+      prm.enter_subsection("Fluid");
+      {
+        prm.declare_entry("Reynolds number", "100", Patterns::Double(0, Patterns::Double::max_double_value),
+                          "Re = U_c L_c / nu; the nondimensional viscosity is 1/Re.");
+        prm.declare_entry("Time step", "0.001", Patterns::Double(0, Patterns::Double::max_double_value),
+                          "Step size; with 'CFL number' > 0 the largest step allowed.");
+        prm.declare_entry("CFL number", "0", Patterns::Double(0, 2),
+                          "If > 0, choose dt = min(Time step, CFL number * h / sum_a max|u_a - U_a|) "
+                          "every step; 0 keeps the step fixed.");
+        prm.declare_entry("Maximum CFL", "0.6", Patterns::Double(0, 2),
+                          "Stability bound of the explicit (Adams-Bashforth 2) convection: a step "
+                          "whose CFL number dt * sum_a max|u_a - U_a| / h exceeds it stops the run "
+                          "with a NumericalError.");
+        prm.declare_entry("Frame velocity", expression_default(dim), Patterns::Anything(),
+                          "Velocity U(t) of the moving frame (dim expressions in t separated by "
+                          "';'); the grid origin moves by U dt per step and the convecting "
+                          "velocity is u - U. The coupling replaces it by the body's velocity.");
+        prm.declare_entry("Body force", expression_default(dim), Patterns::Anything(),
+                          "Body force f(x, y, [z,] t) per unit mass (dim expressions separated by "
+                          "';'), e.g. a pressure-gradient drive; added to the spread multiplier.");
+        prm.declare_entry("FFTW planning", "measure", Patterns::Selection("estimate|measure"),
+                          "FFTW planner effort for the plans made once at start-up.");
+        prm.enter_subsection("Grid");
+        Grid<dim>::declare_parameters(prm);
+        prm.leave_subsection();
+        for (unsigned int f = 0; f < 2 * dim; ++f)
+          {
+            prm.enter_subsection(std::string("Boundary ") + axis_names[f / 2] + (f % 2 == 0 ? "-" : "+"));
+            prm.declare_entry("Type", "periodic", Patterns::Selection("periodic|velocity|outflow"),
+                              "periodic: paired with the opposite face (both must be periodic). "
+                              "velocity: prescribed velocity 'Velocity' (no-slip wall, moving lid, "
+                              "inflow). outflow: zero normal derivative of the velocity and "
+                              "pressure p = 0 on the face.");
+            prm.declare_entry("Velocity", expression_default(dim), Patterns::Anything(),
+                              "For Type = velocity: dim expressions in x, y, [z,] t separated by "
+                              "';' (lab coordinates), e.g. '4*y*(1-y); 0' for a parabolic inflow.");
+            prm.leave_subsection();
+          }
+      }
+      prm.leave_subsection();
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      auto make_function = [&](const std::string &expr, const std::string &path) {
+        auto f = std::make_unique<dealii::FunctionParser<dim>>(dim);
+        try
+          {
+            f->initialize(variables(dim), expr, {{"pi", M_PI}}, true);
+          }
+        catch (const std::exception &e)
+          {
+            throw InputError(path,
+                             "cannot parse '" + expr + "' as " + std::to_string(dim) +
+                               " expressions in " + variables(dim) + " separated by ';'.");
+          }
+        return f;
+      };
+      auto is_zero = [](const std::string &expr) {
+        for (const auto &s : dealii::Utilities::split_string_list(expr, ';'))
+          if (s != "0" && s != "0.0" && s != "0.")
+            return false;
+        return true;
+      };
+
+      prm.enter_subsection("Fluid");
+      Re         = prm.get_double("Reynolds number");
+      dt_max     = prm.get_double("Time step");
+      cfl_target = prm.get_double("CFL number");
+      cfl_bound  = prm.get_double("Maximum CFL");
+      fftw_flags = (prm.get("FFTW planning") == "measure" ? FFTW_MEASURE : FFTW_ESTIMATE);
+      if (cfl_target > cfl_bound)
+        throw InputError("Fluid/CFL number",
+                         "the target CFL number " + std::to_string(cfl_target) +
+                           " exceeds 'Maximum CFL' = " + std::to_string(cfl_bound) +
+                           "; choose a CFL number at or below the stability bound.");
+      frame_function     = make_function(prm.get("Frame velocity"), "Fluid/Frame velocity");
+      has_force_function = !is_zero(prm.get("Body force"));
+      force_function     = make_function(prm.get("Body force"), "Fluid/Body force");
+      frame_fixed        = false;
+      prm.enter_subsection("Grid");
+      the_grid.parse_parameters(prm, "Fluid/Grid", mpi_comm);
+      prm.leave_subsection();
+      for (unsigned int f = 0; f < 2 * dim; ++f)
+        {
+          prm.enter_subsection(face_name(f));
+          const std::string type = prm.get("Type");
+          face_type[f] = (type == "periodic" ? BoundaryType::periodic :
+                          type == "velocity" ? BoundaryType::velocity : BoundaryType::outflow);
+          face_velocity[f] = make_function(prm.get("Velocity"), "Fluid/" + face_name(f) + "/Velocity");
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+
+      // Only pairs the fast solvers diagonalize; say what is supported.
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const bool p0 = face_type[2 * d] == BoundaryType::periodic;
+          const bool p1 = face_type[2 * d + 1] == BoundaryType::periodic;
+          if (p0 != p1)
+            throw InputError("Fluid/" + face_name(p0 ? 2 * d + 1 : 2 * d) + "/Type",
+                             std::string("face ") + axis_names[d] + (p0 ? "-" : "+") +
+                               " is periodic but the opposite face is not. Supported per axis: "
+                               "both faces 'periodic', or each face 'velocity' or 'outflow' "
+                               "(velocity-velocity, velocity-outflow, outflow-velocity, "
+                               "outflow-outflow). Set both faces of the axis to periodic or neither.");
+        }
+      if (the_grid.n_ranks() > 1)
+        throw InputError("Fluid",
+                         "the fluid solver runs on one MPI rank in this version (the slab "
+                         "decomposition is computed but the distributed transforms are not yet "
+                         "in place); run with mpirun -np 1.");
+      setup();
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::setup()
+    {
+      const double         h = the_grid.h();
+      std::array<bool, dim> periodic;
+      for (unsigned int d = 0; d < dim; ++d)
+        periodic[d] = face_type[2 * d] == BoundaryType::periodic;
+      auto side = [&](const unsigned int f) {
+        return face_type[f] == BoundaryType::periodic ? Side::periodic :
+               face_type[f] == BoundaryType::velocity ? Side::dirichlet : Side::neumann;
+      };
+
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          Component &C = comp[c];
+          C.lat        = the_grid.lattice(c, periodic);
+          // The first tangential axis with a prescribed-velocity face gets the
+          // quadratic wall closure (exact for Poiseuille) and the tridiagonal solve.
+          int thomas = -1;
+          for (unsigned int d = 0; d < dim && thomas < 0; ++d)
+            if (d != c && !periodic[d] &&
+                (face_type[2 * d] == BoundaryType::velocity || face_type[2 * d + 1] == BoundaryType::velocity))
+              thomas = d;
+          std::array<AxisOperator, dim> ops;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const Side lo = side(2 * d), hi = side(2 * d + 1);
+              const bool face = (d == c);
+              AxisSetup  s    = make_axis(the_grid.n_cells(d), lo, hi, face, int(d) == thomas, true, h);
+              ops[d]          = s.op;
+              C.begin[d]      = s.begin;
+              C.end[d]        = s.end;
+              for (unsigned int k = 0; k < 2; ++k)
+                {
+                  const Side sd = (k == 0 ? lo : hi);
+                  Closure   &cl = C.closure[d][k];
+                  if (sd == Side::periodic)
+                    cl = Closure::periodic;
+                  else if (face)
+                    cl = (sd == Side::dirichlet ? Closure::face_dirichlet : Closure::face_neumann);
+                  else if (sd == Side::neumann)
+                    cl = Closure::cell_neumann;
+                  else
+                    cl = (int(d) == thomas ? Closure::cell_quadratic : Closure::cell_linear);
+                }
+            }
+          C.u.assign(C.lat.size(), 0.0);
+          C.conv.assign(C.lat.size(), 0.0);
+          C.conv_old.clear();
+          C.force.assign(C.lat.size(), 0.0);
+          C.solver.reinit(ops, fftw_flags);
+          for (auto &w : C.wall)
+            w.clear();
+        }
+
+      plat = the_grid.lattice(dim, periodic);
+      std::array<AxisOperator, dim> pops;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          // phi has zero normal derivative where the velocity is given, phi = 0 at outflow.
+          Side lo = side(2 * d), hi = side(2 * d + 1);
+          auto flip = [](Side s) {
+            return s == Side::periodic ? s : (s == Side::dirichlet ? Side::neumann : Side::dirichlet);
+          };
+          lo = flip(lo);
+          hi = flip(hi);
+          pops[d] = make_axis(the_grid.n_cells(d), lo, hi, false, false, false, h).op;
+          for (unsigned int k = 0; k < 2; ++k)
+            {
+              const Side sd   = (k == 0 ? lo : hi);
+              pclosure[d][k] = (sd == Side::periodic ? Closure::periodic :
+                                sd == Side::neumann ? Closure::cell_neumann : Closure::cell_linear);
+            }
+        }
+      poisson.reinit(pops, fftw_flags);
+      p.assign(plat.size(), 0.0);
+      phi.assign(plat.size(), 0.0);
+      div.assign(plat.size(), 0.0);
+      t       = 0;
+      n_steps = 0;
+      dt_old  = 0;
+
+      // Without an outflow face the pressure problem is pure Neumann: the
+      // prescribed normal velocities must carry no net flux.
+      bool any_outflow = false, any_velocity = false;
+      for (unsigned int f = 0; f < 2 * dim; ++f)
+        {
+          any_outflow |= face_type[f] == BoundaryType::outflow;
+          any_velocity |= face_type[f] == BoundaryType::velocity;
+        }
+      for (unsigned int c = 0; c < dim; ++c)
+        compute_wall_values(c, 0.0);
+      if (any_velocity && !any_outflow)
+        {
+          double net = 0, total = 0;
+          for (unsigned int d = 0; d < dim; ++d)
+            for (unsigned int k = 0; k < 2; ++k)
+              if (face_type[2 * d + k] == BoundaryType::velocity)
+                {
+                  const Component &C = comp[d];
+                  for_lines<dim>(C.lat, d, [&](std::size_t line, std::size_t, const std::array<int, dim> &l) {
+                    for (unsigned int a = 0; a < dim; ++a)
+                      if (a != d && (l[a] < C.begin[a] || l[a] >= C.end[a]))
+                        return;
+                    const double w = C.wall[2 * d + k][line];
+                    net += (k == 0 ? -w : w);
+                    total += std::abs(w);
+                  });
+                }
+          if (std::abs(net) > 1e-10 * total + 1e-300)
+            {
+              std::ostringstream s;
+              s << "the prescribed boundary velocities have a net outflow of "
+                << net * std::pow(h, dim - 1)
+                << " at t = 0, but no face is 'outflow': the pressure equation (pure Neumann) "
+                   "then has no solution. Make the normal velocities balance or set one face "
+                   "to outflow.";
+              throw InputError("Fluid/Boundary */Velocity", s.str());
+            }
+        }
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::compute_wall_values(const unsigned int c, const double time)
+    {
+      Component &C = comp[c];
+      for (unsigned int d = 0; d < dim; ++d)
+        for (unsigned int k = 0; k < 2; ++k)
+          {
+            const unsigned int f = 2 * d + k;
+            if (face_type[f] != BoundaryType::velocity)
+              continue;
+            auto &w = C.wall[f];
+            w.resize(C.lat.size() / C.lat.n_stored[d]);
+            face_velocity[f]->set_time(time);
+            const double x_wall = the_grid.origin()[d] + (k == 0 ? 0.0 : the_grid.length(d));
+            for_lines<dim>(C.lat, d, [&](std::size_t line, std::size_t, const std::array<int, dim> &l) {
+              dealii::Point<dim> x = C.lat.position(l);
+              x[d]                 = x_wall;
+              w[line]              = face_velocity[f]->value(x, c);
+            });
+          }
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::fill_ghosts(const unsigned int c)
+    {
+      Component   &C = comp[c];
+      double      *u = C.u.data();
+      const int    g = C.lat.n_ghost;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const int         n    = the_grid.n_cells(d);
+          const bool        face = (d == c);
+          const int         last = (face ? n : n - 1) + g; // last stored logical index
+          const std::size_t s    = C.lat.stride[d];
+          const auto        cl   = C.closure[d];
+          const double     *w0   = C.wall[2 * d].empty() ? nullptr : C.wall[2 * d].data();
+          const double     *w1   = C.wall[2 * d + 1].empty() ? nullptr : C.wall[2 * d + 1].data();
+          for_lines<dim>(C.lat, d, [&](std::size_t line, std::size_t base, const std::array<int, dim> &) {
+            auto v = [&](const int l) -> double & { return u[base + std::ptrdiff_t(l) * std::ptrdiff_t(s)]; };
+            if (cl[0] == Closure::periodic)
+              {
+                for (int l = -g; l < 0; ++l)
+                  v(l) = v(l + n);
+                for (int l = n; l <= last; ++l)
+                  v(l) = v(l - n);
+                return;
+              }
+            const double a = w0 ? w0[line] : 0.0, b = w1 ? w1[line] : 0.0;
+            switch (cl[0])
+              {
+                case Closure::face_dirichlet:
+                  v(0) = a;
+                  for (int k = 1; k <= g; ++k)
+                    v(-k) = 2 * a - v(k);
+                  break;
+                case Closure::face_neumann:
+                  for (int k = 1; k <= g; ++k)
+                    v(-k) = v(k);
+                  break;
+                case Closure::cell_quadratic:
+                  v(-1) = (8 * a - 6 * v(0) + v(1)) / 3;
+                  for (int k = 1; k < g; ++k)
+                    v(-1 - k) = 2 * a - v(k);
+                  break;
+                case Closure::cell_linear:
+                  for (int k = 0; k < g; ++k)
+                    v(-1 - k) = 2 * a - v(k);
+                  break;
+                case Closure::cell_neumann:
+                  for (int k = 0; k < g; ++k)
+                    v(-1 - k) = v(k);
+                  break;
+                default:
+                  break;
+              }
+            switch (cl[1])
+              {
+                case Closure::face_dirichlet:
+                  v(n) = b;
+                  for (int k = 1; k <= g; ++k)
+                    v(n + k) = 2 * b - v(n - k);
+                  break;
+                case Closure::face_neumann:
+                  for (int k = 1; k <= g; ++k)
+                    v(n + k) = v(n - k);
+                  break;
+                case Closure::cell_quadratic:
+                  v(n) = (8 * b - 6 * v(n - 1) + v(n - 2)) / 3;
+                  for (int k = 1; k < g; ++k)
+                    v(n + k) = 2 * b - v(n - 1 - k);
+                  break;
+                case Closure::cell_linear:
+                  for (int k = 0; k < g; ++k)
+                    v(n + k) = 2 * b - v(n - 1 - k);
+                  break;
+                case Closure::cell_neumann:
+                  for (int k = 0; k < g; ++k)
+                    v(n + k) = v(n - 1 - k);
+                  break;
+                default:
+                  break;
+              }
+          });
+        }
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::fill_pressure_ghosts(std::vector<double> &q) const
+    {
+      const int g = plat.n_ghost;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const int         n  = the_grid.n_cells(d);
+          const std::size_t s  = plat.stride[d];
+          const auto        cl = pclosure[d];
+          for_lines<dim>(plat, d, [&](std::size_t, std::size_t base, const std::array<int, dim> &) {
+            auto v = [&](const int l) -> double & { return q[base + std::ptrdiff_t(l) * std::ptrdiff_t(s)]; };
+            for (int k = 0; k < g; ++k)
+              {
+                if (cl[0] == Closure::periodic)
+                  {
+                    v(-1 - k) = v(n - 1 - k);
+                    v(n + k)  = v(k);
+                    continue;
+                  }
+                v(-1 - k) = (cl[0] == Closure::cell_neumann ? v(k) : -v(k));
+                v(n + k)  = (cl[1] == Closure::cell_neumann ? v(n - 1 - k) : -v(n - 1 - k));
+              }
+          });
+        }
+    }
+
+
+    template <int dim>
+    Lattice<dim>
+    NavierStokesSolver<dim>::lattice(const unsigned int c) const
+    {
+      return c < dim ? comp[c].lat : plat;
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::set_initial_velocity(const dealii::Function<dim> &u0)
+    {
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          Component &C = comp[c];
+          std::fill(C.u.begin(), C.u.end(), 0.0);
+          for_range<dim>(C.begin, C.end, [&](const std::array<int, dim> &l) {
+            C.u[C.lat.index(l)] = u0.value(C.lat.position(l), c);
+          });
+          C.conv_old.clear();
+        }
+      update_ghosts();
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::set_initial_pressure(const dealii::Function<dim> &p0)
+    {
+      std::array<int, dim> lo, hi;
+      for (unsigned int d = 0; d < dim; ++d)
+        lo[d] = 0, hi[d] = the_grid.n_cells(d);
+      for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) { p[plat.index(l)] = p0.value(plat.position(l)); });
+      fill_pressure_ghosts(p);
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::update_ghosts()
+    {
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          compute_wall_values(c, t);
+          fill_ghosts(c);
+        }
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::set_frame_velocity(const dealii::Tensor<1, dim> &U)
+    {
+      frame_fixed = true;
+      frame_value = U;
+    }
+
+
+    template <int dim>
+    dealii::Tensor<1, dim>
+    NavierStokesSolver<dim>::frame_velocity() const
+    {
+      if (frame_fixed || !frame_function)
+        return frame_value;
+      frame_function->set_time(t);
+      dealii::Tensor<1, dim> U;
+      for (unsigned int c = 0; c < dim; ++c)
+        U[c] = frame_function->value(the_grid.origin(), c);
+      return U;
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::clear_body_force()
+    {
+      for (auto &C : comp)
+        std::fill(C.force.begin(), C.force.end(), 0.0);
+    }
+
+
+    template <int dim>
+    double
+    NavierStokesSolver<dim>::relative_divergence() const
+    {
+      const double         ih = 1.0 / the_grid.h();
+      double               dmax = 0, umax = 0;
+      std::array<int, dim> lo, hi;
+      for (unsigned int d = 0; d < dim; ++d)
+        lo[d] = 0, hi[d] = the_grid.n_cells(d);
+      for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) {
+        double s = 0;
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            const std::size_t a = comp[c].lat.index(l);
+            s += (comp[c].u[a + comp[c].lat.stride[c]] - comp[c].u[a]) * ih;
+            umax = std::max(umax, std::abs(comp[c].u[a]));
+          }
+        dmax = std::max(dmax, std::abs(s));
+      });
+      return umax > 0 ? dmax * the_grid.h() / umax : 0.0;
+    }
+
+
+    template <int dim>
+    double
+    NavierStokesSolver<dim>::step()
+    {
+      const double h = the_grid.h(), ih = 1.0 / h, ih2 = ih * ih, nu = 1.0 / Re;
+      const dealii::Tensor<1, dim> U = frame_velocity();
+
+      // Step size and CFL from u^n.
+      double speed = 0;
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          double m = 0;
+          const Component &C = comp[c];
+          for_range<dim>(C.begin, C.end, [&](const std::array<int, dim> &l) {
+            m = std::max(m, std::abs(C.u[C.lat.index(l)] - U[c]));
+          });
+          speed += m;
+        }
+      double dt = dt_max;
+      if (cfl_target > 0 && speed > 0)
+        dt = std::min(dt_max, cfl_target * h / speed);
+      const double cfl = dt * speed / h;
+      if (!(cfl <= cfl_bound))
+        {
+          std::ostringstream s;
+          s << "CFL number " << cfl << " (dt = " << dt << ", h = " << h << ", sum of max |u - U| = " << speed
+            << ") exceeds the stability bound 'Maximum CFL' = " << cfl_bound
+            << " of the Adams-Bashforth 2 convection. Reduce 'Time step' below "
+            << cfl_bound * h / speed << " or set 'CFL number' (e.g. 0.4) to adapt it.";
+          throw NumericalError(n_steps, t, s.str());
+        }
+      cfl_last = cfl;
+
+      const double alpha = 0.5 * nu * dt;
+      const bool   first = comp[0].conv_old.empty();
+      const double r     = first ? 0.0 : dt / dt_old;
+      const double b1 = first ? 1.0 : 1.0 + 0.5 * r, b0 = first ? 0.0 : -0.5 * r;
+      if (has_force_function)
+        force_function->set_time(t + 0.5 * dt);
+
+      // Predictor right-hand sides, one fused pass per component:
+      // u^n + dt(-AB2(conv) - grad p + f) + (nu dt/2) lap u^n.
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          Component        &C  = comp[c];
+          const Lattice<dim> &L = C.lat;
+          const double     *u  = C.u.data();
+          double           *N  = C.conv.data();
+          const double     *No = first ? nullptr : C.conv_old.data();
+          double           *buf = C.solver.data();
+          const std::size_t sc  = L.stride[c];
+          const std::size_t ps  = plat.stride[c];
+          std::size_t       q   = 0;
+          for_range<dim>(C.begin, C.end, [&](const std::array<int, dim> &l) {
+            const std::size_t a = L.index(l);
+            // d == c: fluxes at the cell centres on either side of the face.
+            const double ur = 0.5 * (u[a] + u[a + sc]), ul = 0.5 * (u[a] + u[a - sc]);
+            double       cv = ((ur - U[c]) * ur - (ul - U[c]) * ul) * ih;
+            double       lap = (u[a + sc] - 2 * u[a] + u[a - sc]);
+            for (unsigned int d = 0; d < dim; ++d)
+              if (d != c)
+                {
+                  // d != c: fluxes at the edges, transport velocity u_d averaged along c.
+                  const Component   &D  = comp[d];
+                  const double      *ud = D.u.data();
+                  const std::size_t  b  = D.lat.index(l);
+                  const std::size_t  sdd = D.lat.stride[d], sdc = D.lat.stride[c];
+                  const std::size_t  scd = L.stride[d];
+                  const double top = (0.5 * (ud[b + sdd] + ud[b + sdd - sdc]) - U[d]) * 0.5 * (u[a] + u[a + scd]);
+                  const double bot = (0.5 * (ud[b] + ud[b - sdc]) - U[d]) * 0.5 * (u[a] + u[a - scd]);
+                  cv += (top - bot) * ih;
+                  lap += u[a + scd] - 2 * u[a] + u[a - scd];
+                }
+            N[a]            = cv;
+            const double nc = b1 * cv + (No ? b0 * No[a] : 0.0);
+            const std::size_t pi = plat.index(l);
+            double f = C.force[a] - (p[pi] - p[pi - ps]) * ih;
+            if (has_force_function)
+              f += force_function->value(L.position(l), c);
+            buf[q++] = u[a] + dt * (f - nc) + alpha * lap * ih2;
+          });
+        }
+
+      // Move the frame, then the boundary data at t^{n+1}.
+      the_grid.move_origin(U, dt);
+      std::array<bool, dim> periodic;
+      for (unsigned int d = 0; d < dim; ++d)
+        periodic[d] = face_type[2 * d] == BoundaryType::periodic;
+      for (unsigned int c = 0; c < dim; ++c)
+        comp[c].lat = the_grid.lattice(c, periodic);
+      plat = the_grid.lattice(dim, periodic);
+
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          Component &C = comp[c];
+          compute_wall_values(c, t + dt);
+          // Wall values at t^{n+1} enter the implicit half of the Laplacian.
+          std::array<std::size_t, dim> bstride;
+          std::size_t                  st = 1;
+          for (unsigned int a = 0; a < dim; ++a)
+            bstride[a] = st, st *= (C.end[a] - C.begin[a]);
+          double *buf = C.solver.data();
+          for (unsigned int d = 0; d < dim; ++d)
+            for (unsigned int k = 0; k < 2; ++k)
+              {
+                const Closure cl = C.closure[d][k];
+                double        coef = 0;
+                int           ld   = 0;
+                const int     n    = the_grid.n_cells(d);
+                if (cl == Closure::face_dirichlet)
+                  coef = 1, ld = (k == 0 ? 1 : n - 1);
+                else if (cl == Closure::cell_quadratic)
+                  coef = 8.0 / 3.0, ld = (k == 0 ? 0 : n - 1);
+                else if (cl == Closure::cell_linear)
+                  coef = 2, ld = (k == 0 ? 0 : n - 1);
+                else
+                  continue;
+                const auto &w = C.wall[2 * d + k];
+                for_lines<dim>(C.lat, d, [&](std::size_t line, std::size_t, const std::array<int, dim> &l) {
+                  std::size_t qq = 0;
+                  for (unsigned int a = 0; a < dim; ++a)
+                    {
+                      const int la = (a == d ? ld : l[a]);
+                      if (la < C.begin[a] || la >= C.end[a])
+                        return;
+                      qq += (la - C.begin[a]) * bstride[a];
+                    }
+                  buf[qq] += alpha * coef * w[line] * ih2;
+                });
+              }
+          C.solver.solve(1.0, alpha);
+          std::size_t q = 0;
+          for_range<dim>(C.begin, C.end, [&](const std::array<int, dim> &l) { C.u[C.lat.index(l)] = buf[q++]; });
+          fill_ghosts(c);
+          std::swap(C.conv, C.conv_old);
+          if (C.conv.size() != C.u.size())
+            C.conv.assign(C.u.size(), 0.0);
+        }
+
+      // Projection: div grad phi = div u* / dt, exactly the discrete operators.
+      {
+        std::array<int, dim> lo, hi;
+        for (unsigned int d = 0; d < dim; ++d)
+          lo[d] = 0, hi[d] = the_grid.n_cells(d);
+        double     *buf = poisson.data();
+        std::size_t q   = 0;
+        for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) {
+          double s = 0;
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              const std::size_t a = comp[c].lat.index(l);
+              s += comp[c].u[a + comp[c].lat.stride[c]] - comp[c].u[a];
+            }
+          s *= ih;
+          div[plat.index(l)] = s;
+          buf[q++]           = s / dt;
+        });
+        poisson.solve(0.0, -1.0);
+        q = 0;
+        for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) {
+          const std::size_t pi = plat.index(l);
+          phi[pi]              = buf[q];
+          // Rotational incremental pressure: p^{n+1/2} = p^{n-1/2} + phi - (nu/2) div u*.
+          p[pi] += buf[q] - 0.5 * nu * div[pi];
+          ++q;
+        });
+        fill_pressure_ghosts(phi);
+        fill_pressure_ghosts(p);
+      }
+      bool finite = true;
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          Component        &C  = comp[c];
+          const std::size_t ps = plat.stride[c];
+          double            m  = 0;
+          for_range<dim>(C.begin, C.end, [&](const std::array<int, dim> &l) {
+            const std::size_t a  = C.lat.index(l);
+            const std::size_t pi = plat.index(l);
+            C.u[a] -= dt * (phi[pi] - phi[pi - ps]) * ih;
+            m = std::max(m, std::abs(C.u[a]));
+          });
+          finite = finite && std::isfinite(m);
+          fill_ghosts(c);
+        }
+
+      t += dt;
+      ++n_steps;
+      dt_old  = dt;
+      dt_last = dt;
+      if (!finite)
+        throw NumericalError(n_steps, t,
+                             "the velocity is not finite (NaN or Inf). Reduce 'Time step' or "
+                             "'CFL number', refine the grid, or check the body force.");
+      return dt;
+    }
+
+    template class NavierStokesSolver<2>;
+    template class NavierStokesSolver<3>;
+  } // namespace Fluid
+} // namespace fdas
