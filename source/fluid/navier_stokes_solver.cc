@@ -256,6 +256,9 @@ namespace fdas
         try
           {
             f->initialize(variables(dim), expr, {{"pi", M_PI}}, true);
+            // muparser compiles lazily: evaluate once so errors surface here.
+            for (unsigned int c = 0; c < dim; ++c)
+              f->value(dealii::Point<dim>(), c);
           }
         catch (const std::exception &e)
           {
@@ -707,6 +710,11 @@ namespace fdas
           });
           speed += m;
         }
+      if (!std::isfinite(speed))
+        throw NumericalError(n_steps, t,
+                             "the velocity is not finite (NaN or Inf) at the start of the step. "
+                             "Reduce 'Time step' or 'CFL number', refine the grid, or check the "
+                             "initial velocity and the body force.");
       double dt = dt_max;
       if (cfl_target > 0 && speed > 0)
         dt = std::min(dt_max, cfl_target * h / speed);
@@ -863,12 +871,12 @@ namespace fdas
         {
           Component        &C  = comp[c];
           const std::size_t ps = plat.stride[c];
-          double            m  = 0;
+          double            m  = 0; // a sum: NaN and Inf survive it
           for_range<dim>(C.begin, C.end, [&](const std::array<int, dim> &l) {
             const std::size_t a  = C.lat.index(l);
             const std::size_t pi = plat.index(l);
             C.u[a] -= dt * (phi[pi] - phi[pi - ps]) * ih;
-            m = std::max(m, std::abs(C.u[a]));
+            m += std::abs(C.u[a]);
           });
           finite = finite && std::isfinite(m);
           fill_ghosts(c);
