@@ -69,117 +69,6 @@ namespace fdas
         return dim == 2 ? "x,y,t" : "x,y,z,t";
       }
 
-      // 1D second difference along one axis: unknown range and its fast solver.
-      struct AxisSetup
-      {
-        AxisOperator op;
-        int          begin = 0, end = 0;
-      };
-
-      enum class Side
-      {
-        dirichlet,
-        neumann,
-        periodic
-      };
-
-      AxisSetup
-      make_axis(const unsigned int n, const Side low, const Side high, const bool face,
-                const bool tridiagonal, const bool quadratic, const double h)
-      {
-        AxisSetup         s;
-        AxisOperator     &op  = s.op;
-        const double      ih2 = 1.0 / (h * h);
-        const double      pi  = M_PI;
-        auto eig = [&](const unsigned int m, const auto &theta) {
-          op.n = m;
-          op.eigenvalues.resize(m);
-          for (unsigned int k = 0; k < m; ++k)
-            op.eigenvalues[k] = -(2.0 - 2.0 * std::cos(theta(k))) * ih2;
-        };
-        if (low == Side::periodic)
-          {
-            eig(n, [&](unsigned int k) { return 2 * pi * k / n; });
-            op.forward       = FFTW_R2HC;
-            op.backward      = FFTW_HC2R;
-            op.normalization = n;
-            s.begin          = 0;
-            s.end            = n;
-            return s;
-          }
-        const bool lD = (low == Side::dirichlet), hD = (high == Side::dirichlet);
-        op.normalization = 2.0 * n;
-        if (face)
-          {
-            // Vertex-centred along the axis: Dirichlet faces are not unknowns.
-            if (lD && hD)
-              {
-                eig(n - 1, [&](unsigned int k) { return pi * (k + 1.0) / n; });
-                op.forward = op.backward = FFTW_RODFT00;
-                s.begin = 1, s.end = n;
-              }
-            else if (lD && !hD)
-              {
-                eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
-                op.forward = FFTW_RODFT01, op.backward = FFTW_RODFT10;
-                s.begin = 1, s.end = n + 1;
-              }
-            else if (!lD && hD)
-              {
-                eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
-                op.forward = FFTW_REDFT01, op.backward = FFTW_REDFT10;
-                s.begin = 0, s.end = n;
-              }
-            else
-              {
-                eig(n + 1, [&](unsigned int k) { return pi * double(k) / n; });
-                op.forward = op.backward = FFTW_REDFT00;
-                s.begin = 0, s.end = n + 1;
-              }
-            return s;
-          }
-        s.begin = 0;
-        s.end   = n;
-        if (tridiagonal)
-          {
-            // Cell-centred, quadratic (or linear) wall closure: not a trig
-            // eigenbasis, so this axis is solved by the Thomas algorithm.
-            op.tridiagonal = true;
-            op.n           = n;
-            op.lower.assign(n, ih2);
-            op.upper.assign(n, ih2);
-            op.diag.assign(n, -2 * ih2);
-            const double dq = quadratic ? -4.0 : -3.0, oq = quadratic ? 4.0 / 3.0 : 1.0;
-            op.diag[0]     = (lD ? dq : -1.0) * ih2;
-            op.upper[0]    = (lD ? oq : 1.0) * ih2;
-            op.diag[n - 1] = (hD ? dq : -1.0) * ih2;
-            op.lower[n - 1] = (hD ? oq : 1.0) * ih2;
-            op.lower[0]     = 0;
-            op.upper[n - 1] = 0;
-            return s;
-          }
-        if (lD && hD)
-          {
-            eig(n, [&](unsigned int k) { return pi * (k + 1.0) / n; });
-            op.forward = FFTW_RODFT10, op.backward = FFTW_RODFT01;
-          }
-        else if (lD && !hD)
-          {
-            eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
-            op.forward = op.backward = FFTW_RODFT11;
-          }
-        else if (!lD && hD)
-          {
-            eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
-            op.forward = op.backward = FFTW_REDFT11;
-          }
-        else
-          {
-            eig(n, [&](unsigned int k) { return pi * double(k) / n; });
-            op.forward = FFTW_REDFT10, op.backward = FFTW_REDFT01;
-          }
-        return s;
-      }
     } // namespace
 
 
@@ -335,8 +224,8 @@ namespace fdas
       for (unsigned int d = 0; d < dim; ++d)
         periodic[d] = face_type[2 * d] == BoundaryType::periodic;
       auto side = [&](const unsigned int f) {
-        return face_type[f] == BoundaryType::periodic ? Side::periodic :
-               face_type[f] == BoundaryType::velocity ? Side::dirichlet : Side::neumann;
+        return face_type[f] == BoundaryType::periodic ? AxisEnd::periodic :
+               face_type[f] == BoundaryType::velocity ? AxisEnd::dirichlet : AxisEnd::neumann;
       };
 
       for (unsigned int c = 0; c < dim; ++c)
@@ -353,21 +242,21 @@ namespace fdas
           std::array<AxisOperator, dim> ops;
           for (unsigned int d = 0; d < dim; ++d)
             {
-              const Side lo = side(2 * d), hi = side(2 * d + 1);
+              const AxisEnd lo = side(2 * d), hi = side(2 * d + 1);
               const bool face = (d == c);
-              AxisSetup  s    = make_axis(the_grid.n_cells(d), lo, hi, face, int(d) == thomas, true, h);
+              AxisDiscretization s = second_difference(the_grid.n_cells(d), lo, hi, face, int(d) == thomas, true, h);
               ops[d]          = s.op;
               C.begin[d]      = s.begin;
               C.end[d]        = s.end;
               for (unsigned int k = 0; k < 2; ++k)
                 {
-                  const Side sd = (k == 0 ? lo : hi);
+                  const AxisEnd sd = (k == 0 ? lo : hi);
                   Closure   &cl = C.closure[d][k];
-                  if (sd == Side::periodic)
+                  if (sd == AxisEnd::periodic)
                     cl = Closure::periodic;
                   else if (face)
-                    cl = (sd == Side::dirichlet ? Closure::face_dirichlet : Closure::face_neumann);
-                  else if (sd == Side::neumann)
+                    cl = (sd == AxisEnd::dirichlet ? Closure::face_dirichlet : Closure::face_neumann);
+                  else if (sd == AxisEnd::neumann)
                     cl = Closure::cell_neumann;
                   else
                     cl = (int(d) == thomas ? Closure::cell_quadratic : Closure::cell_linear);
@@ -387,18 +276,18 @@ namespace fdas
       for (unsigned int d = 0; d < dim; ++d)
         {
           // phi has zero normal derivative where the velocity is given, phi = 0 at outflow.
-          Side lo = side(2 * d), hi = side(2 * d + 1);
-          auto flip = [](Side s) {
-            return s == Side::periodic ? s : (s == Side::dirichlet ? Side::neumann : Side::dirichlet);
+          AxisEnd lo = side(2 * d), hi = side(2 * d + 1);
+          auto flip = [](AxisEnd s) {
+            return s == AxisEnd::periodic ? s : (s == AxisEnd::dirichlet ? AxisEnd::neumann : AxisEnd::dirichlet);
           };
           lo = flip(lo);
           hi = flip(hi);
-          pops[d] = make_axis(the_grid.n_cells(d), lo, hi, false, false, false, h).op;
+          pops[d] = second_difference(the_grid.n_cells(d), lo, hi, false, false, false, h).op;
           for (unsigned int k = 0; k < 2; ++k)
             {
-              const Side sd   = (k == 0 ? lo : hi);
-              pclosure[d][k] = (sd == Side::periodic ? Closure::periodic :
-                                sd == Side::neumann ? Closure::cell_neumann : Closure::cell_linear);
+              const AxisEnd sd = (k == 0 ? lo : hi);
+              pclosure[d][k] = (sd == AxisEnd::periodic ? Closure::periodic :
+                                sd == AxisEnd::neumann ? Closure::cell_neumann : Closure::cell_linear);
             }
         }
       poisson.reinit(pops, fftw_flags);

@@ -185,6 +185,105 @@ namespace fdas
         fftw_execute(backward_plan);
     }
 
+    AxisDiscretization
+    second_difference(const unsigned int n, const AxisEnd low, const AxisEnd high, const bool face,
+                    const bool tridiagonal, const bool quadratic, const double h)
+    {
+      AxisDiscretization s;
+      AxisOperator     &op  = s.op;
+      const double      ih2 = 1.0 / (h * h);
+      const double      pi  = M_PI;
+      auto eig = [&](const unsigned int m, const auto &theta) {
+        op.n = m;
+        op.eigenvalues.resize(m);
+        for (unsigned int k = 0; k < m; ++k)
+          op.eigenvalues[k] = -(2.0 - 2.0 * std::cos(theta(k))) * ih2;
+      };
+      if (low == AxisEnd::periodic)
+        {
+          eig(n, [&](unsigned int k) { return 2 * pi * k / n; });
+          op.forward       = FFTW_R2HC;
+          op.backward      = FFTW_HC2R;
+          op.normalization = n;
+          s.begin          = 0;
+          s.end            = n;
+          return s;
+        }
+      const bool lD = (low == AxisEnd::dirichlet), hD = (high == AxisEnd::dirichlet);
+      op.normalization = 2.0 * n;
+      if (face)
+        {
+          // Vertex-centred along the axis: Dirichlet faces are not unknowns.
+          if (lD && hD)
+            {
+              eig(n - 1, [&](unsigned int k) { return pi * (k + 1.0) / n; });
+              op.forward = op.backward = FFTW_RODFT00;
+              s.begin = 1, s.end = n;
+            }
+          else if (lD && !hD)
+            {
+              eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
+              op.forward = FFTW_RODFT01, op.backward = FFTW_RODFT10;
+              s.begin = 1, s.end = n + 1;
+            }
+          else if (!lD && hD)
+            {
+              eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
+              op.forward = FFTW_REDFT01, op.backward = FFTW_REDFT10;
+              s.begin = 0, s.end = n;
+            }
+          else
+            {
+              eig(n + 1, [&](unsigned int k) { return pi * double(k) / n; });
+              op.forward = op.backward = FFTW_REDFT00;
+              s.begin = 0, s.end = n + 1;
+            }
+          return s;
+        }
+      s.begin = 0;
+      s.end   = n;
+      if (tridiagonal)
+        {
+          // Cell-centred, quadratic (or linear) wall closure: not a trig
+          // eigenbasis, so this axis is solved by the Thomas algorithm.
+          op.tridiagonal = true;
+          op.n           = n;
+          op.lower.assign(n, ih2);
+          op.upper.assign(n, ih2);
+          op.diag.assign(n, -2 * ih2);
+          const double dq = quadratic ? -4.0 : -3.0, oq = quadratic ? 4.0 / 3.0 : 1.0;
+          op.diag[0]     = (lD ? dq : -1.0) * ih2;
+          op.upper[0]    = (lD ? oq : 1.0) * ih2;
+          op.diag[n - 1] = (hD ? dq : -1.0) * ih2;
+          op.lower[n - 1] = (hD ? oq : 1.0) * ih2;
+          op.lower[0]     = 0;
+          op.upper[n - 1] = 0;
+          return s;
+        }
+      if (lD && hD)
+        {
+          eig(n, [&](unsigned int k) { return pi * (k + 1.0) / n; });
+          op.forward = FFTW_RODFT10, op.backward = FFTW_RODFT01;
+        }
+      else if (lD && !hD)
+        {
+          eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
+          op.forward = op.backward = FFTW_RODFT11;
+        }
+      else if (!lD && hD)
+        {
+          eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
+          op.forward = op.backward = FFTW_REDFT11;
+        }
+      else
+        {
+          eig(n, [&](unsigned int k) { return pi * double(k) / n; });
+          op.forward = FFTW_REDFT10, op.backward = FFTW_REDFT01;
+        }
+      return s;
+    }
+
+
     template class SeparableSolver<2>;
     template class SeparableSolver<3>;
   } // namespace Fluid

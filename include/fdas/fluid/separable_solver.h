@@ -34,6 +34,49 @@ namespace fdas
       std::vector<double> lower, diag, upper;
     };
 
+    /// What closes a 1D second difference at one end of an axis.
+    enum class AxisEnd
+    {
+      /// Paired with the other end.
+      periodic,
+      /// Value given (zero in the operator; its contribution goes to the right-hand side).
+      dirichlet,
+      /// Zero normal derivative.
+      neumann
+    };
+
+    /// A 1D second difference and the logical range [begin, end) of its unknowns.
+    struct AxisDiscretization
+    {
+      /// The operator in the form the fast solver takes.
+      AxisOperator op;
+      /// Logical index range of the unknowns along the axis.
+      int begin = 0, end = 0;
+    };
+
+    /**
+     * The second difference (1/h^2)(x_{j-1} - 2 x_j + x_{j+1}) on @p n_cells
+     * cells with closures @p low and @p high, for values at the cell faces
+     * (@p on_faces: the normal velocity component, logical 0..n_cells, a
+     * Dirichlet face is not an unknown, a Neumann face has the even mirror
+     * ghost) or at the cell centres (Dirichlet: odd mirror about the face,
+     * linear; Neumann: even mirror). Transform pairs: periodic R2HC/HC2R;
+     * faces D-D RODFT00, D-N RODFT01/10, N-D REDFT01/10, N-N REDFT00; cells
+     * D-D RODFT10/01, D-N RODFT11, N-D REDFT11, N-N REDFT10/01. With
+     * @p tridiagonal (cells, non-periodic) the operator is returned as a
+     * matrix instead, and @p quadratic selects the wall closure through the
+     * wall value and the two nearest values, x_{-1} = -2 x_0 + x_1/3 (+ 8g/3),
+     * exact for quadratic profiles.
+     */
+    AxisDiscretization
+    second_difference(const unsigned int n_cells,
+                      const AxisEnd      low,
+                      const AxisEnd      high,
+                      const bool         on_faces,
+                      const bool         tridiagonal,
+                      const bool         quadratic,
+                      const double       h);
+
     /**
      * Direct solver for (a I - b L) x = r with L = sum of 1D operators along
      * the axes (separable), on a contiguous x-fastest array: FFTW transforms
