@@ -36,6 +36,27 @@ namespace fdas
           }
       }
 
+      // Calls f(l, count) for every row along x of [lo, hi): l is the row's
+      // first index; every lattice has stride 1 along x, so the row is contiguous.
+      template <int dim, typename F>
+      inline void
+      for_rows(const std::array<int, dim> &lo, const std::array<int, dim> &hi, F &&f)
+      {
+        std::array<int, dim> l = lo;
+        const int            count = hi[0] - lo[0];
+        if constexpr (dim == 2)
+          {
+            for (l[1] = lo[1]; l[1] < hi[1]; ++l[1])
+              f(l, count);
+          }
+        else
+          {
+            for (l[2] = lo[2]; l[2] < hi[2]; ++l[2])
+              for (l[1] = lo[1]; l[1] < hi[1]; ++l[1])
+                f(l, count);
+          }
+      }
+
       // Calls f(line, base, l) for every grid line along axis d of the whole
       // stored lattice: base is the storage index of logical l[d] = 0, l holds
       // the logical indices of the other axes.
@@ -115,6 +136,9 @@ namespace fdas
                           "';'), e.g. a pressure-gradient drive; added to the spread multiplier.");
         prm.declare_entry("FFTW planning", "measure", Patterns::Selection("estimate|measure"),
                           "FFTW planner effort for the plans made once at start-up.");
+        prm.declare_entry("FFTW threads", "1", Patterns::Integer(1, 256),
+                          "Threads for the FFTW transforms (on one machine two threads beat two "
+                          "MPI ranks, see DESIGN.md).");
         prm.enter_subsection("Grid");
         Grid<dim>::declare_parameters(prm);
         prm.leave_subsection();
@@ -170,6 +194,7 @@ namespace fdas
       cfl_target = prm.get_double("CFL number");
       cfl_bound  = prm.get_double("Maximum CFL");
       fftw_flags = (prm.get("FFTW planning") == "measure" ? FFTW_MEASURE : FFTW_ESTIMATE);
+      fftw_threads = prm.get_integer("FFTW threads");
       if (cfl_target > cfl_bound)
         throw InputError("Fluid/CFL number",
                          "the target CFL number " + std::to_string(cfl_target) +
@@ -220,6 +245,8 @@ namespace fdas
     NavierStokesSolver<dim>::setup()
     {
       const double         h = the_grid.h();
+      static const bool    threads_ready = (fftw_init_threads() != 0);
+      fftw_plan_with_nthreads(threads_ready ? int(fftw_threads) : 1);
       std::array<bool, dim> periodic;
       for (unsigned int d = 0; d < dim; ++d)
         periodic[d] = face_type[2 * d] == BoundaryType::periodic;
@@ -594,8 +621,10 @@ namespace fdas
         {
           double m = 0;
           const Component &C = comp[c];
-          for_range<dim>(C.begin, C.end, [&](const std::array<int, dim> &l) {
-            m = std::max(m, std::abs(C.u[C.lat.index(l)] - U[c]));
+          for_rows<dim>(C.begin, C.end, [&](const std::array<int, dim> &l, const int count) {
+            const double *ur = C.u.data() + C.lat.index(l);
+            for (int i = 0; i < count; ++i)
+              m = std::max(m, std::abs(ur[i] - U[c]));
           });
           speed += m;
         }
@@ -634,38 +663,61 @@ namespace fdas
           const Lattice<dim> &L = C.lat;
           const double     *u  = C.u.data();
           double           *N  = C.conv.data();
-          const double     *No = first ? nullptr : C.conv_old.data();
+          const double     *No = first ? N : C.conv_old.data(); // b0 = 0 on the first step
           double           *buf = C.solver.data();
           const std::size_t sc  = L.stride[c];
           const std::size_t ps  = plat.stride[c];
           std::size_t       q   = 0;
-          for_range<dim>(C.begin, C.end, [&](const std::array<int, dim> &l) {
-            const std::size_t a = L.index(l);
-            // d == c: fluxes at the cell centres on either side of the face.
-            const double ur = 0.5 * (u[a] + u[a + sc]), ul = 0.5 * (u[a] + u[a - sc]);
-            double       cv = ((ur - U[c]) * ur - (ul - U[c]) * ul) * ih;
-            double       lap = (u[a + sc] - 2 * u[a] + u[a - sc]);
+          const double     *F   = C.force.data();
+          const double      Uc  = U[c];
+          for_rows<dim>(C.begin, C.end, [&](const std::array<int, dim> &l, const int count) {
+            const std::size_t a0  = L.index(l);
+            const std::size_t p0  = plat.index(l);
+            double           *out = buf + q;
+            const double     *ur  = u + a0;
+            double           *Nr  = N + a0;
+            q += count;
+            // d == c: fluxes at the cell centres on either side of the face;
+            // out holds the Laplacian until the last pass.
+            for (int i = 0; i < count; ++i)
+              {
+                const double uc = ur[i], up = ur[i + sc], um = ur[i - sc];
+                const double fr = 0.5 * (uc + up), fl = 0.5 * (uc + um);
+                Nr[i]           = ((fr - Uc) * fr - (fl - Uc) * fl) * ih;
+                out[i]          = up - 2 * uc + um;
+              }
             for (unsigned int d = 0; d < dim; ++d)
               if (d != c)
                 {
                   // d != c: fluxes at the edges, transport velocity u_d averaged along c.
-                  const Component   &D  = comp[d];
-                  const double      *ud = D.u.data();
-                  const std::size_t  b  = D.lat.index(l);
-                  const std::size_t  sdd = D.lat.stride[d], sdc = D.lat.stride[c];
-                  const std::size_t  scd = L.stride[d];
-                  const double top = (0.5 * (ud[b + sdd] + ud[b + sdd - sdc]) - U[d]) * 0.5 * (u[a] + u[a + scd]);
-                  const double bot = (0.5 * (ud[b] + ud[b - sdc]) - U[d]) * 0.5 * (u[a] + u[a - scd]);
-                  cv += (top - bot) * ih;
-                  lap += u[a + scd] - 2 * u[a] + u[a - scd];
+                  const Component  &D   = comp[d];
+                  const double     *udr = D.u.data() + D.lat.index(l);
+                  const std::size_t sdd = D.lat.stride[d], sdc = D.lat.stride[c];
+                  const std::size_t scd = L.stride[d];
+                  const double      Ud  = U[d];
+                  for (int i = 0; i < count; ++i)
+                    {
+                      const double top = (0.5 * (udr[i + sdd] + udr[i + sdd - sdc]) - Ud) * 0.5 * (ur[i] + ur[i + scd]);
+                      const double bot = (0.5 * (udr[i] + udr[i - sdc]) - Ud) * 0.5 * (ur[i] + ur[i - scd]);
+                      Nr[i] += (top - bot) * ih;
+                      out[i] += ur[i + scd] - 2 * ur[i] + ur[i - scd];
+                    }
                 }
-            N[a]            = cv;
-            const double nc = b1 * cv + (No ? b0 * No[a] : 0.0);
-            const std::size_t pi = plat.index(l);
-            double f = C.force[a] - (p[pi] - p[pi - ps]) * ih;
+            const double *Nor = No + a0;
+            const double *Fr  = F + a0;
+            const double *pr  = p.data() + p0;
+            for (int i = 0; i < count; ++i)
+              {
+                const double nc = b1 * Nr[i] + b0 * Nor[i];
+                const double f  = Fr[i] - (pr[i] - pr[i - ps]) * ih;
+                out[i]          = ur[i] + dt * (f - nc) + alpha * ih2 * out[i];
+              }
             if (has_force_function)
-              f += force_function->value(L.position(l), c);
-            buf[q++] = u[a] + dt * (f - nc) + alpha * lap * ih2;
+              {
+                std::array<int, dim> li = l;
+                for (int i = 0; i < count; ++i, ++li[0])
+                  out[i] += dt * force_function->value(L.position(li), c);
+              }
           });
         }
 
@@ -718,7 +770,10 @@ namespace fdas
               }
           C.solver.solve(1.0, alpha);
           std::size_t q = 0;
-          for_range<dim>(C.begin, C.end, [&](const std::array<int, dim> &l) { C.u[C.lat.index(l)] = buf[q++]; });
+          for_rows<dim>(C.begin, C.end, [&](const std::array<int, dim> &l, const int count) {
+            std::copy(buf + q, buf + q + count, C.u.data() + C.lat.index(l));
+            q += count;
+          });
           fill_ghosts(c);
           std::swap(C.conv, C.conv_old);
           if (C.conv.size() != C.u.size())
@@ -732,25 +787,37 @@ namespace fdas
           lo[d] = 0, hi[d] = the_grid.n_cells(d);
         double     *buf = poisson.data();
         std::size_t q   = 0;
-        for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) {
-          double s = 0;
+        for_rows<dim>(lo, hi, [&](const std::array<int, dim> &l, const int count) {
+          double *dr = div.data() + plat.index(l);
+          double *br = buf + q;
+          q += count;
+          for (int i = 0; i < count; ++i)
+            dr[i] = 0;
           for (unsigned int c = 0; c < dim; ++c)
             {
-              const std::size_t a = comp[c].lat.index(l);
-              s += comp[c].u[a + comp[c].lat.stride[c]] - comp[c].u[a];
+              const double     *ur = comp[c].u.data() + comp[c].lat.index(l);
+              const std::size_t sc = comp[c].lat.stride[c];
+              for (int i = 0; i < count; ++i)
+                dr[i] += ur[i + sc] - ur[i];
             }
-          s *= ih;
-          div[plat.index(l)] = s;
-          buf[q++]           = s / dt;
+          for (int i = 0; i < count; ++i)
+            {
+              dr[i] *= ih;
+              br[i] = dr[i] / dt;
+            }
         });
         poisson.solve(0.0, -1.0);
         q = 0;
-        for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) {
-          const std::size_t pi = plat.index(l);
-          phi[pi]              = buf[q];
+        for_rows<dim>(lo, hi, [&](const std::array<int, dim> &l, const int count) {
+          const std::size_t p0 = plat.index(l);
+          const double     *br = buf + q;
+          q += count;
           // Rotational incremental pressure: p^{n+1/2} = p^{n-1/2} + phi - (nu/2) div u*.
-          p[pi] += buf[q] - 0.5 * nu * div[pi];
-          ++q;
+          for (int i = 0; i < count; ++i)
+            {
+              phi[p0 + i] = br[i];
+              p[p0 + i] += br[i] - 0.5 * nu * div[p0 + i];
+            }
         });
         fill_pressure_ghosts(phi);
         fill_pressure_ghosts(p);
@@ -761,11 +828,14 @@ namespace fdas
           Component        &C  = comp[c];
           const std::size_t ps = plat.stride[c];
           double            m  = 0; // a sum: NaN and Inf survive it
-          for_range<dim>(C.begin, C.end, [&](const std::array<int, dim> &l) {
-            const std::size_t a  = C.lat.index(l);
-            const std::size_t pi = plat.index(l);
-            C.u[a] -= dt * (phi[pi] - phi[pi - ps]) * ih;
-            m += std::abs(C.u[a]);
+          for_rows<dim>(C.begin, C.end, [&](const std::array<int, dim> &l, const int count) {
+            double       *ur = C.u.data() + C.lat.index(l);
+            const double *fr = phi.data() + plat.index(l);
+            for (int i = 0; i < count; ++i)
+              {
+                ur[i] -= dt * (fr[i] - fr[i - ps]) * ih;
+                m += std::abs(ur[i]);
+              }
           });
           finite = finite && std::isfinite(m);
           fill_ghosts(c);

@@ -225,6 +225,7 @@ namespace fdas
       double                                                    cfl_target = 0;
       double                                                    cfl_bound  = 0.6;
       unsigned int                                              fftw_flags = FFTW_MEASURE;
+      unsigned int                                              fftw_threads = 1;
       std::array<BoundaryType, 2 * dim>                         face_type;
       std::array<std::unique_ptr<dealii::FunctionParser<dim>>, 2 * dim> face_velocity;
       std::unique_ptr<dealii::FunctionParser<dim>>              frame_function, force_function;
