@@ -4,6 +4,10 @@
 // 2D operator a I - b (L_x + L_y) from ghost-value rules written out here,
 // apply it to a random field and check that solve() returns the field to
 // round-off. A wrong transform kind, eigenvalue or normalization fails.
+// On several MPI ranks the y axis (the last) is split into slabs and solved
+// through the distributed path (all-to-all transposes); same output.
+#include <deal.II/base/mpi.h>
+
 #include <fdas/fluid/separable_solver.h>
 
 #include "../tests/tests.h"
@@ -100,13 +104,18 @@ main(int argc, char **argv)
   const double                           h = 0.1;
   const unsigned int                     nx = 12, ny = 9;
   for (const Case &cx : cases)
-    for (const Case &cy : {cases[0], cases[2], cases[8]})
+    for (const Case &cy : {cases[0], cases[2], cases[8], cases[10]})
       {
-        // One tridiagonal axis at most: put it on x; y is a transform axis.
+        if (cx.tridiagonal && cy.tridiagonal)
+          continue; // one tridiagonal axis at most
         const auto dx = second_difference(nx, cx.low, cx.high, cx.faces, cx.tridiagonal, cx.quadratic, h);
-        const auto dy = second_difference(ny, cy.low, cy.high, cy.faces, false, false, h);
+        const auto dy = second_difference(ny, cy.low, cy.high, cy.faces, cy.tridiagonal, cy.quadratic, h);
+        const int  P = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+        const int  R = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+        const int  my_all = dy.end - dy.begin;
+        const int  row0 = R * my_all / P, rows = (R + 1) * my_all / P - row0;
         SeparableSolver<2> s;
-        s.reinit({{dx.op, dy.op}}, FFTW_ESTIMATE);
+        s.reinit({{dx.op, dy.op}}, FFTW_ESTIMATE, MPI_COMM_WORLD, row0, rows);
         const auto   Ax = dense(cx, nx, dx, h), Ay = dense(cy, ny, dy, h);
         const int    mx = dx.end - dx.begin, my = dy.end - dy.begin;
         std::vector<double> x(mx * my), r(mx * my, 0.0);
@@ -131,11 +140,14 @@ main(int argc, char **argv)
                     v -= b * Ay[j][k] * xx[i + mx * k];
                   r[i + mx * j] = v;
                 }
-            std::copy(r.begin(), r.end(), s.data());
+            std::copy(r.begin() + mx * row0, r.begin() + mx * (row0 + rows), s.data());
             s.solve(a, b);
             double e = 0, nrm = 0;
+            for (std::size_t q = 0; q < std::size_t(mx * rows); ++q)
+              e = std::max(e, std::abs(s.data()[q] - xx[q + mx * row0]));
             for (std::size_t q = 0; q < xx.size(); ++q)
-              e = std::max(e, std::abs(s.data()[q] - xx[q])), nrm = std::max(nrm, std::abs(xx[q]));
+              nrm = std::max(nrm, std::abs(xx[q]));
+            e = dealii::Utilities::MPI::max(e, MPI_COMM_WORLD);
             check(e < 1e-11 * nrm, std::string(a == 0 ? "Poisson" : "Helmholtz") + " x: " + cx.name + ", y: " + cy.name +
                                      " solved to round-off",
                   std::to_string(e));

@@ -63,9 +63,10 @@ namespace fdas
             for (unsigned int j = 0; j < width; ++j)
               {
                 int l = base + int(j);
-                if (L.period[a] > 0)
+                // Wrap only where the whole periodic axis is stored (not across slabs).
+                if (L.period[a] > 0 && L.n_stored[a] >= L.period[a] + 2 * L.n_ghost)
                   l = ((l % int(L.period[a])) + int(L.period[a])) % int(L.period[a]);
-                const int st = l + int(L.n_ghost);
+                const int st = l - L.first_index[a] + int(L.n_ghost);
                 if (st < 0 || st >= int(L.n_stored[a]))
                   {
                     std::ostringstream msg;

@@ -130,7 +130,10 @@ namespace fdas
       for (unsigned int a = 0; a < dim; ++a)
         {
           const bool face    = (a == c);
-          L.n_stored[a]      = cells[a] + (face ? 1 : 0) + 2 * n_ghost;
+          const bool slab    = (a == dim - 1);
+          const unsigned int n_local = slab ? local_end - local_begin : cells[a];
+          L.n_stored[a]      = n_local + (face ? 1 : 0) + 2 * n_ghost;
+          L.first_index[a]   = slab ? int(local_begin) : 0;
           L.stride[a]        = stride;
           stride            *= L.n_stored[a];
           L.period[a]        = periodic[a] ? cells[a] : 0;

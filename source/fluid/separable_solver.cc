@@ -26,8 +26,15 @@ namespace fdas
         fftw_destroy_plan(backward_plan);
       if (buffer)
         fftw_free(buffer);
+      if (column_forward)
+        fftw_destroy_plan(column_forward);
+      if (column_backward)
+        fftw_destroy_plan(column_backward);
+      if (columns)
+        fftw_free(columns);
       forward_plan = backward_plan = nullptr;
-      buffer                       = nullptr;
+      column_forward = column_backward = nullptr;
+      buffer = columns = nullptr;
     }
 
 
@@ -37,6 +44,8 @@ namespace fdas
                                  const unsigned int                   fftw_flags)
     {
       free();
+      n_ranks          = 1;
+      rank             = 0;
       ops              = axes;
       tridiagonal_axis = -1;
       n_total          = 1;
@@ -104,10 +113,271 @@ namespace fdas
     }
 
 
+    namespace
+    {
+      // Thomas algorithm for (a - b shift) x - b T x = scale * x along one line.
+      inline void
+      thomas(double *x, const std::size_t s, const AxisOperator &op, const double a, const double b,
+             const double shift, const double scale, std::vector<double> &c, std::vector<double> &d)
+      {
+        const unsigned int nt    = op.n;
+        const double       diag0 = a - b * (shift + op.diag[0]);
+        c[0]                     = (nt > 1 ? -b * op.upper[0] / diag0 : 0.0);
+        d[0]                     = x[0] * scale / diag0;
+        for (unsigned int q = 1; q < nt; ++q)
+          {
+            const double lo  = -b * op.lower[q];
+            const double den = a - b * (shift + op.diag[q]) - lo * c[q - 1];
+            c[q]             = (q + 1 < nt ? -b * op.upper[q] / den : 0.0);
+            d[q]             = (x[q * s] * scale - lo * d[q - 1]) / den;
+          }
+        x[(nt - 1) * s] = d[nt - 1];
+        for (int q = int(nt) - 2; q >= 0; --q)
+          x[q * s] = d[q] - c[q] * x[(q + 1) * s];
+      }
+    } // namespace
+
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::reinit(const std::array<AxisOperator, dim> &axes,
+                                 const unsigned int                   fftw_flags,
+                                 const MPI_Comm                       comm,
+                                 const unsigned int                   local_begin,
+                                 const unsigned int                   local_size)
+    {
+      int size = 1;
+      MPI_Comm_size(comm, &size);
+      if (size == 1)
+        {
+          reinit(axes, fftw_flags);
+          return;
+        }
+      free();
+      mpi_comm = comm;
+      n_ranks  = size;
+      MPI_Comm_rank(comm, &rank);
+      ops              = axes;
+      tridiagonal_axis = -1;
+      scale            = 1;
+      n_columns        = 1;
+      for (unsigned int a = 0; a < dim; ++a)
+        {
+          AssertThrow(ops[a].n > 0, dealii::ExcMessage("empty axis in SeparableSolver"));
+          if (a + 1 < dim)
+            n_columns *= ops[a].n;
+          if (ops[a].tridiagonal)
+            {
+              AssertThrow(tridiagonal_axis < 0,
+                          dealii::ExcMessage("SeparableSolver: at most one tridiagonal axis"));
+              tridiagonal_axis = a;
+            }
+          else
+            scale /= ops[a].normalization;
+        }
+      row_begin.resize(n_ranks);
+      row_size.resize(n_ranks);
+      const int rb = local_begin, rs = local_size;
+      MPI_Allgather(&rb, 1, MPI_INT, row_begin.data(), 1, MPI_INT, comm);
+      MPI_Allgather(&rs, 1, MPI_INT, row_size.data(), 1, MPI_INT, comm);
+      col_begin.resize(n_ranks);
+      col_size.resize(n_ranks);
+      const std::size_t block = (n_columns + n_ranks - 1) / n_ranks;
+      for (int r = 0; r < n_ranks; ++r)
+        {
+          col_begin[r] = std::min(n_columns, r * block);
+          col_size[r]  = std::min(n_columns, (r + 1) * block) - col_begin[r];
+        }
+      const std::size_t n_last = ops[dim - 1].n;
+      n_total                  = n_columns * local_size;
+      buffer                   = fftw_alloc_real(std::max<std::size_t>(n_total, 1));
+      columns                  = fftw_alloc_real(std::max<std::size_t>(col_size[rank] * n_last, 1));
+
+      // Slab plan: the transformed axes among the first dim-1, looping over the rest.
+      std::vector<fftw_iodim>    dims, loops;
+      std::vector<fftw_r2r_kind> fwd, bwd;
+      std::size_t                stride = 1;
+      for (unsigned int a = 0; a + 1 < dim; ++a)
+        {
+          fftw_iodim d;
+          d.n  = ops[a].n;
+          d.is = d.os = stride;
+          stride *= ops[a].n;
+          if (ops[a].tridiagonal)
+            loops.push_back(d);
+          else
+            {
+              dims.insert(dims.begin(), d);
+              fwd.insert(fwd.begin(), ops[a].forward);
+              bwd.insert(bwd.begin(), ops[a].backward);
+            }
+        }
+      fftw_iodim last;
+      last.n  = local_size;
+      last.is = last.os = n_columns;
+      loops.push_back(last);
+      if (!dims.empty() && local_size > 0)
+        {
+          forward_plan  = fftw_plan_guru_r2r(dims.size(), dims.data(), loops.size(), loops.data(),
+                                            buffer, buffer, fwd.data(), fftw_flags);
+          backward_plan = fftw_plan_guru_r2r(dims.size(), dims.data(), loops.size(), loops.data(),
+                                             buffer, buffer, bwd.data(), fftw_flags);
+          AssertThrow(forward_plan && backward_plan,
+                      dealii::ExcMessage("FFTW could not plan the separable solver"));
+        }
+      // Column plan: the last axis, contiguous over the columns of this rank.
+      if (!ops[dim - 1].tridiagonal && col_size[rank] > 0)
+        {
+          fftw_iodim d, l;
+          d.n  = n_last;
+          d.is = d.os = col_size[rank];
+          l.n         = col_size[rank];
+          l.is = l.os = 1;
+          column_forward  = fftw_plan_guru_r2r(1, &d, 1, &l, columns, columns, &ops[dim - 1].forward, fftw_flags);
+          column_backward = fftw_plan_guru_r2r(1, &d, 1, &l, columns, columns, &ops[dim - 1].backward, fftw_flags);
+          AssertThrow(column_forward && column_backward,
+                      dealii::ExcMessage("FFTW could not plan the separable solver"));
+        }
+      std::memset(buffer, 0, std::max<std::size_t>(n_total, 1) * sizeof(double));
+      unsigned int nmax = 1;
+      for (unsigned int a = 0; a < dim; ++a)
+        nmax = std::max(nmax, ops[a].n);
+      thomas_c.resize(nmax);
+      thomas_d.resize(nmax);
+
+      // All-to-all layouts: slabs (rows of the last axis) <-> column chunks.
+      counts_a.resize(n_ranks);
+      displs_a.resize(n_ranks);
+      counts_b.resize(n_ranks);
+      displs_b.resize(n_ranks);
+      int off = 0;
+      for (int r = 0; r < n_ranks; ++r)
+        {
+          counts_a[r] = local_size * col_size[r]; // my rows, r's columns (packed)
+          displs_a[r] = off;
+          off += counts_a[r];
+          counts_b[r] = row_size[r] * col_size[rank]; // r's rows, my columns (contiguous)
+          displs_b[r] = row_begin[r] * col_size[rank];
+        }
+      pack.resize(std::max(off, 1));
+    }
+
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::transpose_to_columns()
+    {
+      const int rows = row_size[rank];
+      for (int r = 0; r < n_ranks; ++r)
+        {
+          double *p = pack.data() + displs_a[r];
+          for (int k = 0; k < rows; ++k)
+            for (int j = 0; j < col_size[r]; ++j)
+              *p++ = buffer[col_begin[r] + j + n_columns * k];
+        }
+      MPI_Alltoallv(pack.data(), counts_a.data(), displs_a.data(), MPI_DOUBLE, columns, counts_b.data(),
+                    displs_b.data(), MPI_DOUBLE, mpi_comm);
+    }
+
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::transpose_to_slabs()
+    {
+      MPI_Alltoallv(columns, counts_b.data(), displs_b.data(), MPI_DOUBLE, pack.data(), counts_a.data(),
+                    displs_a.data(), MPI_DOUBLE, mpi_comm);
+      const int rows = row_size[rank];
+      for (int r = 0; r < n_ranks; ++r)
+        {
+          const double *p = pack.data() + displs_a[r];
+          for (int k = 0; k < rows; ++k)
+            for (int j = 0; j < col_size[r]; ++j)
+              buffer[col_begin[r] + j + n_columns * k] = *p++;
+        }
+    }
+
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::solve_distributed(const double a, const double b)
+    {
+      const unsigned int  L      = dim - 1;
+      const AxisOperator &olast  = ops[L];
+      const std::size_t   n_last = olast.n;
+      const int           nc     = col_size[rank];
+      // Eigenvalue sum of the first dim-1 axes (except the tridiagonal one) of global column J.
+      auto column_shift = [&](std::size_t J, const int skip) {
+        double s = 0;
+        for (unsigned int d = 0; d < L; ++d)
+          {
+            const std::size_t i = J % ops[d].n;
+            J /= ops[d].n;
+            if (int(d) != skip)
+              s += ops[d].eigenvalues[i];
+          }
+        return s;
+      };
+
+      if (forward_plan)
+        fftw_execute(forward_plan);
+      transpose_to_columns();
+      if (column_forward)
+        fftw_execute(column_forward);
+      if (tridiagonal_axis < 0 || tridiagonal_axis == int(L))
+        {
+          for (int j = 0; j < nc; ++j)
+            {
+              const double shift = column_shift(col_begin[rank] + j, -1);
+              if (tridiagonal_axis < 0)
+                for (std::size_t k = 0; k < n_last; ++k)
+                  {
+                    const double den = a - b * (shift + olast.eigenvalues[k]);
+                    double      &x   = columns[j + nc * k];
+                    x                = (den != 0.0 ? x * scale / den : 0.0);
+                  }
+              else
+                thomas(columns + j, nc, olast, a, b, shift, scale, thomas_c, thomas_d);
+            }
+          if (column_backward)
+            fftw_execute(column_backward);
+          transpose_to_slabs();
+        }
+      else
+        {
+          // Tridiagonal axis t among the local ones: back to slabs, last axis now spectral.
+          transpose_to_slabs();
+          const unsigned int t      = tridiagonal_axis;
+          std::size_t        stride = 1;
+          for (unsigned int d = 0; d < t; ++d)
+            stride *= ops[d].n;
+          const int rows = row_size[rank];
+          for (int k = 0; k < rows; ++k)
+            for (std::size_t J = 0; J < n_columns; ++J)
+              {
+                if ((J / stride) % ops[t].n != 0)
+                  continue; // one call per line along t
+                const double shift = column_shift(J, t) + olast.eigenvalues[row_begin[rank] + k];
+                thomas(buffer + J + n_columns * k, stride, ops[t], a, b, shift, scale, thomas_c, thomas_d);
+              }
+          transpose_to_columns();
+          if (column_backward)
+            fftw_execute(column_backward);
+          transpose_to_slabs();
+        }
+      if (backward_plan)
+        fftw_execute(backward_plan);
+    }
+
+
     template <int dim>
     void
     SeparableSolver<dim>::solve(const double a, const double b)
     {
+      if (n_ranks > 1)
+        {
+          solve_distributed(a, b);
+          return;
+        }
       if (forward_plan)
         fftw_execute(forward_plan);
 

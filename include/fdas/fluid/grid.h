@@ -18,7 +18,9 @@ namespace fdas
      * One staggered family of grid points (a velocity component on its faces,
      * or the pressure at cell centres), stored x-fastest with ghost layers.
      * Storage index of the logical multi-index l (l may be negative in the
-     * ghost layer): sum_a (l[a] + n_ghost) * stride[a].
+     * ghost layer): sum_a (l[a] - first_index[a] + n_ghost) * stride[a]; in
+     * parallel a rank stores its slab of the last axis (first_index = the
+     * slab's first cell) plus the ghost layers.
      */
     template <int dim>
     struct Lattice
@@ -35,6 +37,8 @@ namespace fdas
       double h = 0;
       /// Width of the ghost layer on each side.
       unsigned int n_ghost = 0;
+      /// Logical index of the first stored non-ghost point per axis (slab start on the last axis).
+      std::array<int, dim> first_index{};
 
       /// Total number of stored values.
       std::size_t
@@ -52,7 +56,7 @@ namespace fdas
       {
         std::size_t s = 0;
         for (unsigned int a = 0; a < dim; ++a)
-          s += static_cast<std::size_t>(l[a] + static_cast<int>(n_ghost)) * stride[a];
+          s += static_cast<std::size_t>(l[a] - first_index[a] + static_cast<int>(n_ghost)) * stride[a];
         return s;
       }
 
@@ -171,6 +175,8 @@ namespace fdas
        * n_c + 1 points along c, n_a cell centres along the other axes), or
        * of the pressure (cell centres) if @p c == dim. @p periodic marks the
        * periodic axes (their duplicate end point is not counted in period).
+       * Along the last axis only this rank's slab is stored (for a face
+       * lattice, faces slab_begin..slab_end, the last one shared).
        */
       Lattice<dim>
       lattice(const unsigned int c, const std::array<bool, dim> &periodic) const;

@@ -1,6 +1,7 @@
 #ifndef fdas_fluid_separable_solver_h
 #define fdas_fluid_separable_solver_h
 
+#include <mpi.h>
 #include <fftw3.h>
 
 #include <array>
@@ -97,6 +98,19 @@ namespace fdas
       void
       reinit(const std::array<AxisOperator, dim> &axes, const unsigned int fftw_flags);
 
+      /**
+       * The same for a last axis distributed over the ranks of @p comm: this
+       * rank holds the unknowns [local_begin, local_begin + local_size) of it
+       * (all of the other axes). The last axis is made local by an MPI
+       * transpose (all-to-all) for its transform or tridiagonal solve.
+       */
+      void
+      reinit(const std::array<AxisOperator, dim> &axes,
+             const unsigned int                   fftw_flags,
+             const MPI_Comm                       comm,
+             const unsigned int                   local_begin,
+             const unsigned int                   local_size);
+
       /// The right-hand side on entry to solve(), the solution after it.
       double *
       data()
@@ -111,7 +125,7 @@ namespace fdas
         return ops[a].n;
       }
 
-      /// Total number of unknowns.
+      /// Number of unknowns stored on this rank (the size of data()).
       std::size_t
       size() const
       {
@@ -129,6 +143,22 @@ namespace fdas
     private:
       void
       free();
+      void
+      solve_distributed(const double a, const double b);
+      void
+      transpose_to_columns();
+      void
+      transpose_to_slabs();
+
+      // Distributed last axis: slab rows of every rank, column chunks of every rank.
+      MPI_Comm                 mpi_comm    = MPI_COMM_SELF;
+      int                      n_ranks     = 1, rank = 0;
+      std::vector<int>         row_begin, row_size, col_begin, col_size;
+      std::size_t              n_columns   = 1; // product of all but the last axis
+      double                  *columns     = nullptr;
+      fftw_plan                column_forward = nullptr, column_backward = nullptr;
+      std::vector<double>      pack;
+      std::vector<int>         counts_a, displs_a, counts_b, displs_b;
 
       std::array<AxisOperator, dim> ops;
       int                           tridiagonal_axis = -1;
