@@ -4,6 +4,7 @@
 #define fdas_tests_fluid_common_h
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
 #include <fdas/fluid/navier_stokes_solver.h>
@@ -84,7 +85,7 @@ for_each_unknown(const fdas::Fluid::NavierStokesSolver<dim> &s, F &&f)
     }
 }
 
-/// Max-norm error of the velocity against @p exact (evaluated at the solver's time).
+/// Max-norm error (over all ranks) of the velocity against @p exact at the solver's time.
 template <int dim>
 double
 velocity_error(const fdas::Fluid::NavierStokesSolver<dim> &s, dealii::Function<dim> &exact)
@@ -94,7 +95,7 @@ velocity_error(const fdas::Fluid::NavierStokesSolver<dim> &s, dealii::Function<d
   for_each_unknown(s, [&](unsigned int c, const std::array<int, dim> &, std::size_t i, const dealii::Point<dim> &x) {
     e = std::max(e, std::abs(s.velocity(c)[i] - exact.value(x, c)));
   });
-  return e;
+  return dealii::Utilities::MPI::max(e, MPI_COMM_WORLD);
 }
 
 #endif

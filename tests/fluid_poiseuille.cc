@@ -48,15 +48,18 @@ namespace
     double       ep = 0;
     if (inflow)
       {
-        const auto           L = s->lattice(dim);
+        // The cells of this rank: its slab of the last axis.
+        const auto           L  = s->lattice(dim);
+        const int            k0 = L.first_index[dim - 1], k1 = k0 + L.n_stored[dim - 1] - 2 * L.n_ghost;
         std::array<int, dim> l;
         for (l[0] = 0; l[0] < 32; ++l[0])
-          for (l[1] = 0; l[1] < 16; ++l[1])
+          for (l[1] = (dim == 2 ? k0 : 0); l[1] < (dim == 2 ? k1 : 16); ++l[1])
             {
               if constexpr (dim == 3)
-                l[2] = 3;
+                l[2] = k0;
               ep = std::max(ep, std::abs(s->pressure()[L.index(l)] - p.value(L.position(l))));
             }
+        ep = Utilities::MPI::max(ep, MPI_COMM_WORLD);
       }
     const std::string name = std::to_string(dim) + "D " + (inflow ? "inflow/outflow" : "periodic with body force");
     deallog << name << ": velocity error below 1e-12: " << (e < 1e-12 ? "yes" : "no")

@@ -95,8 +95,8 @@ main(int argc, char **argv)
       for (unsigned int c = 0; c < 2; ++c)
         for (std::size_t i = 0; i < s->velocity(c).size(); ++i)
           m = std::max(m, std::abs(s->velocity(c)[i] - ref->velocity(c)[i]));
-      et.push_back(m);
-      deallog << "time dt = " << dt << " difference to reference = " << m << std::endl;
+      et.push_back(Utilities::MPI::max(m, MPI_COMM_WORLD));
+      deallog << "time dt = " << dt << " difference to reference = " << et.back() << std::endl;
     }
   for (unsigned int i = 1; i < et.size(); ++i)
     {

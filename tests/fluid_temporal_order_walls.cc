@@ -62,7 +62,7 @@ namespace
         for (unsigned int c = 0; c < dim; ++c)
           for (std::size_t i = 0; i < s->velocity(c).size(); ++i)
             m = std::max(m, std::abs(s->velocity(c)[i] - ref->velocity(c)[i]));
-        e.push_back(m);
+        e.push_back(Utilities::MPI::max(m, MPI_COMM_WORLD));
       }
     for (unsigned int i = 1; i < e.size(); ++i)
       {

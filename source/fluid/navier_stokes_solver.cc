@@ -67,8 +67,8 @@ namespace fdas
         std::array<int, dim> lo, hi;
         for (unsigned int a = 0; a < dim; ++a)
           {
-            lo[a] = -int(L.n_ghost);
-            hi[a] = int(L.n_stored[a]) - int(L.n_ghost);
+            lo[a] = L.first_index[a] - int(L.n_ghost);
+            hi[a] = L.first_index[a] + int(L.n_stored[a]) - int(L.n_ghost);
           }
         lo[d] = 0;
         hi[d] = 1;
@@ -232,10 +232,15 @@ namespace fdas
                                "outflow-outflow). Set both faces of the axis to periodic or neither.");
         }
       if (the_grid.n_ranks() > 1)
-        throw InputError("Fluid",
-                         "the fluid solver runs on one MPI rank in this version (the slab "
-                         "decomposition is computed but the distributed transforms are not yet "
-                         "in place); run with mpirun -np 1.");
+        {
+          const unsigned int thinnest = dealii::Utilities::MPI::min(the_grid.slab_end() - the_grid.slab_begin(), mpi_comm);
+          if (thinnest < 3)
+            throw InputError("Fluid/Grid/Cells along x",
+                             "with " + std::to_string(the_grid.n_ranks()) + " MPI ranks a slab of the last axis (" +
+                               std::to_string(the_grid.n_cells(dim - 1)) +
+                               " cells) has fewer than 3 cells; refine the grid or use at most " +
+                               std::to_string(the_grid.n_cells(dim - 1) / 3) + " ranks.");
+        }
       setup();
     }
 
@@ -275,6 +280,15 @@ namespace fdas
               ops[d]          = s.op;
               C.begin[d]      = s.begin;
               C.end[d]        = s.end;
+              if (d == dim - 1)
+                {
+                  // This rank's slab: cells [k0, k1); the last rank also owns face n.
+                  const int k0 = the_grid.slab_begin(), k1 = the_grid.slab_end();
+                  const int o1 = k1 + ((face && k1 == int(the_grid.n_cells(d))) ? 1 : 0);
+                  C.global_begin = s.begin;
+                  C.begin[d]     = std::max(s.begin, k0);
+                  C.end[d]       = std::max(C.begin[d], std::min(s.end, o1));
+                }
               for (unsigned int k = 0; k < 2; ++k)
                 {
                   const AxisEnd sd = (k == 0 ? lo : hi);
@@ -293,7 +307,8 @@ namespace fdas
           C.conv.assign(C.lat.size(), 0.0);
           C.conv_old.clear();
           C.force.assign(C.lat.size(), 0.0);
-          C.solver.reinit(ops, fftw_flags);
+          C.solver.reinit(ops, fftw_flags, mpi_comm, C.begin[dim - 1] - C.global_begin,
+                          C.end[dim - 1] - C.begin[dim - 1]);
           for (auto &w : C.wall)
             w.clear();
         }
@@ -317,7 +332,7 @@ namespace fdas
                                 sd == AxisEnd::neumann ? Closure::cell_neumann : Closure::cell_linear);
             }
         }
-      poisson.reinit(pops, fftw_flags);
+      poisson.reinit(pops, fftw_flags, mpi_comm, the_grid.slab_begin(), the_grid.slab_end() - the_grid.slab_begin());
       p.assign(plat.size(), 0.0);
       phi.assign(plat.size(), 0.0);
       div.assign(plat.size(), 0.0);
@@ -340,7 +355,10 @@ namespace fdas
           double net = 0, total = 0;
           for (unsigned int d = 0; d < dim; ++d)
             for (unsigned int k = 0; k < 2; ++k)
-              if (face_type[2 * d + k] == BoundaryType::velocity)
+              if (face_type[2 * d + k] == BoundaryType::velocity &&
+                  // A face normal to the slab axis belongs to the first or last slab only.
+                  (d + 1 < dim || (k == 0 ? the_grid.slab_begin() == 0 :
+                                            the_grid.slab_end() == the_grid.n_cells(d))))
                 {
                   const Component &C = comp[d];
                   for_lines<dim>(C.lat, d, [&](std::size_t line, std::size_t, const std::array<int, dim> &l) {
@@ -352,6 +370,11 @@ namespace fdas
                     total += std::abs(w);
                   });
                 }
+          if (the_grid.n_ranks() > 1)
+            {
+              net   = dealii::Utilities::MPI::sum(net, mpi_comm);
+              total = dealii::Utilities::MPI::sum(total, mpi_comm);
+            }
           if (std::abs(net) > 1e-10 * total + 1e-300)
             {
               std::ostringstream s;
@@ -406,10 +429,18 @@ namespace fdas
           const auto        cl   = C.closure[d];
           const double     *w0   = C.wall[2 * d].empty() ? nullptr : C.wall[2 * d].data();
           const double     *w1   = C.wall[2 * d + 1].empty() ? nullptr : C.wall[2 * d + 1].data();
+          // Slabs: neighbours' planes first, then the closures on the end ranks only.
+          const bool slabs = (d == dim - 1 && the_grid.n_ranks() > 1);
+          const bool do_low  = !slabs || the_grid.slab_begin() == 0;
+          const bool do_high = !slabs || the_grid.slab_end() == unsigned(n);
+          if (slabs)
+            exchange_slab_ghosts(C.u, C.lat, face, cl[0] == Closure::periodic);
           for_lines<dim>(C.lat, d, [&](std::size_t line, std::size_t base, const std::array<int, dim> &) {
             auto v = [&](const int l) -> double & { return u[base + std::ptrdiff_t(l) * std::ptrdiff_t(s)]; };
             if (cl[0] == Closure::periodic)
               {
+                if (slabs)
+                  return;
                 for (int l = -g; l < 0; ++l)
                   v(l) = v(l + n);
                 for (int l = n; l <= last; ++l)
@@ -417,7 +448,7 @@ namespace fdas
                 return;
               }
             const double a = w0 ? w0[line] : 0.0, b = w1 ? w1[line] : 0.0;
-            switch (cl[0])
+            switch (do_low ? cl[0] : Closure::periodic)
               {
                 case Closure::face_dirichlet:
                   v(0) = a;
@@ -444,7 +475,7 @@ namespace fdas
                 default:
                   break;
               }
-            switch (cl[1])
+            switch (do_high ? cl[1] : Closure::periodic)
               {
                 case Closure::face_dirichlet:
                   v(n) = b;
@@ -486,6 +517,15 @@ namespace fdas
           const int         n  = the_grid.n_cells(d);
           const std::size_t s  = plat.stride[d];
           const auto        cl = pclosure[d];
+          const bool        slabs   = (d == dim - 1 && the_grid.n_ranks() > 1);
+          const bool        do_low  = !slabs || the_grid.slab_begin() == 0;
+          const bool        do_high = !slabs || the_grid.slab_end() == unsigned(n);
+          if (slabs)
+            {
+              exchange_slab_ghosts(q, plat, false, cl[0] == Closure::periodic);
+              if (cl[0] == Closure::periodic)
+                continue;
+            }
           for_lines<dim>(plat, d, [&](std::size_t, std::size_t base, const std::array<int, dim> &) {
             auto v = [&](const int l) -> double & { return q[base + std::ptrdiff_t(l) * std::ptrdiff_t(s)]; };
             for (int k = 0; k < g; ++k)
@@ -496,11 +536,57 @@ namespace fdas
                     v(n + k)  = v(k);
                     continue;
                   }
-                v(-1 - k) = (cl[0] == Closure::cell_neumann ? v(k) : -v(k));
-                v(n + k)  = (cl[1] == Closure::cell_neumann ? v(n - 1 - k) : -v(n - 1 - k));
+                if (do_low)
+                  v(-1 - k) = (cl[0] == Closure::cell_neumann ? v(k) : -v(k));
+                if (do_high)
+                  v(n + k) = (cl[1] == Closure::cell_neumann ? v(n - 1 - k) : -v(n - 1 - k));
               }
           });
         }
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::exchange_slab_ghosts(std::vector<double> &v, const Lattice<dim> &L, const bool face,
+                                                  const bool periodic) const
+    {
+      // Whole planes of the last axis are contiguous (it is the slowest axis).
+      const int         g     = L.n_ghost;
+      const std::size_t plane = L.stride[dim - 1];
+      const int         P     = the_grid.n_ranks();
+      const int         r     = dealii::Utilities::MPI::this_mpi_process(mpi_comm);
+      const int         k0 = the_grid.slab_begin(), k1 = the_grid.slab_end();
+      const int         lower = (r > 0 ? r - 1 : periodic ? P - 1 : MPI_PROC_NULL);
+      const int         upper = (r + 1 < P ? r + 1 : periodic ? 0 : MPI_PROC_NULL);
+      const int         g_up  = g + (face ? 1 : 0); // a face lattice also receives the shared face k1
+      auto at = [&](const int k) { return v.data() + std::size_t(k - k0 + g) * plane; };
+      MPI_Sendrecv(at(k0), g_up * plane, MPI_DOUBLE, lower, 11, at(k1), g_up * plane, MPI_DOUBLE, upper, 11,
+                   mpi_comm, MPI_STATUS_IGNORE);
+      MPI_Sendrecv(at(k1 - g), g * plane, MPI_DOUBLE, upper, 12, at(k0 - g), g * plane, MPI_DOUBLE, lower, 12,
+                   mpi_comm, MPI_STATUS_IGNORE);
+    }
+
+
+    template <int dim>
+    std::array<int, dim>
+    NavierStokesSolver<dim>::cells_begin() const
+    {
+      std::array<int, dim> lo{};
+      lo[dim - 1] = the_grid.slab_begin();
+      return lo;
+    }
+
+
+    template <int dim>
+    std::array<int, dim>
+    NavierStokesSolver<dim>::cells_end() const
+    {
+      std::array<int, dim> hi;
+      for (unsigned int d = 0; d < dim; ++d)
+        hi[d] = the_grid.n_cells(d);
+      hi[dim - 1] = the_grid.slab_end();
+      return hi;
     }
 
 
@@ -533,9 +619,7 @@ namespace fdas
     void
     NavierStokesSolver<dim>::set_initial_pressure(const dealii::Function<dim> &p0)
     {
-      std::array<int, dim> lo, hi;
-      for (unsigned int d = 0; d < dim; ++d)
-        lo[d] = 0, hi[d] = the_grid.n_cells(d);
+      const std::array<int, dim> lo = cells_begin(), hi = cells_end();
       for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) { p[plat.index(l)] = p0.value(plat.position(l)); });
       fill_pressure_ghosts(p);
     }
@@ -591,9 +675,7 @@ namespace fdas
     {
       const double         ih = 1.0 / the_grid.h();
       double               dmax = 0, umax = 0;
-      std::array<int, dim> lo, hi;
-      for (unsigned int d = 0; d < dim; ++d)
-        lo[d] = 0, hi[d] = the_grid.n_cells(d);
+      const std::array<int, dim> lo = cells_begin(), hi = cells_end();
       for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) {
         double s = 0;
         for (unsigned int c = 0; c < dim; ++c)
@@ -604,6 +686,11 @@ namespace fdas
           }
         dmax = std::max(dmax, std::abs(s));
       });
+      if (the_grid.n_ranks() > 1)
+        {
+          dmax = dealii::Utilities::MPI::max(dmax, mpi_comm);
+          umax = dealii::Utilities::MPI::max(umax, mpi_comm);
+        }
       return umax > 0 ? dmax * the_grid.h() / umax : 0.0;
     }
 
@@ -626,6 +713,8 @@ namespace fdas
             for (int i = 0; i < count; ++i)
               m = std::max(m, std::abs(ur[i] - U[c]));
           });
+          if (the_grid.n_ranks() > 1)
+            m = dealii::Utilities::MPI::max(m, mpi_comm);
           speed += m;
         }
       if (!std::isfinite(speed))
@@ -782,9 +871,7 @@ namespace fdas
 
       // Projection: div grad phi = div u* / dt, exactly the discrete operators.
       {
-        std::array<int, dim> lo, hi;
-        for (unsigned int d = 0; d < dim; ++d)
-          lo[d] = 0, hi[d] = the_grid.n_cells(d);
+        const std::array<int, dim> lo = cells_begin(), hi = cells_end();
         double     *buf = poisson.data();
         std::size_t q   = 0;
         for_rows<dim>(lo, hi, [&](const std::array<int, dim> &l, const int count) {
@@ -841,6 +928,8 @@ namespace fdas
           fill_ghosts(c);
         }
 
+      if (the_grid.n_ranks() > 1)
+        finite = dealii::Utilities::MPI::min(finite ? 1 : 0, mpi_comm) == 1;
       t += dt;
       ++n_steps;
       dt_old  = dt;

@@ -121,7 +121,7 @@ namespace fdas
       Lattice<dim>
       lattice(const unsigned int c) const;
 
-      /// Logical range [begin, end) of the unknowns of component @p c along axis @p a.
+      /// Logical range [begin, end) of this rank's unknowns of component @p c along axis @p a.
       std::pair<int, int>
       unknown_range(const unsigned int c, const unsigned int a) const
       {
@@ -200,7 +200,9 @@ namespace fdas
       struct Component
       {
         Lattice<dim>                                 lat;
+        // Unknowns on this rank (the last axis cut to the slab) and the global first one.
         std::array<int, dim>                         begin, end;
+        int                                          global_begin = 0;
         std::array<std::array<Closure, 2>, dim>      closure;
         std::vector<double>                          u, conv, conv_old, force;
         std::array<std::vector<double>, 2 * dim>     wall;
@@ -215,6 +217,12 @@ namespace fdas
       fill_ghosts(const unsigned int c);
       void
       fill_pressure_ghosts(std::vector<double> &q) const;
+      void
+      exchange_slab_ghosts(std::vector<double> &v, const Lattice<dim> &L, const bool face, const bool periodic) const;
+      std::array<int, dim>
+      cells_begin() const;
+      std::array<int, dim>
+      cells_end() const;
       std::string
       face_name(const unsigned int f) const;
 
