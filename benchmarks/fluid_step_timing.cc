@@ -1,6 +1,6 @@
 // Wall time per fluid step for a periodic 2D, a walled 2D (cavity) and a 3D
 // box: steps/s to compare with the ideal projection step in DESIGN.md.
-//   make fluid_step_timing && ./benchmarks/fluid_step_timing [nx] [threads]
+//   make fluid_step_timing && [mpirun -np 2] ./benchmarks/fluid_step_timing [nx] [threads]
 #include "../tests/fluid_common.h"
 
 #include <chrono>
@@ -30,7 +30,8 @@ namespace
     for (unsigned int i = 0; i < n; ++i)
       s->step();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << name << ": " << n / wall << " steps/s (" << 1e3 * wall / n << " ms/step)" << std::endl;
+    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      std::cout << name << ": " << n / wall << " steps/s (" << 1e3 * wall / n << " ms/step)" << std::endl;
   }
 } // namespace
 

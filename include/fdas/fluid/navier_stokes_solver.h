@@ -45,12 +45,17 @@ namespace fdas
      * Usage: declare_parameters(prm); (read prm); parse_parameters(prm);
      * set_initial_velocity(u0); [set_initial_pressure(p0)]; then per step
      * fill body_force(c) if needed and call step().
+     *
+     * In parallel every rank owns a slab of the last axis (FFTW-MPI's split)
+     * and stores it with two ghost planes on each side; fields, lattices and
+     * unknown_range() refer to this rank's part, reductions (CFL, divergence)
+     * are global, and the direct solves transpose the last axis (all-to-all).
      */
     template <int dim>
     class NavierStokesSolver
     {
     public:
-      /// @p comm: the fluid runs on one rank in this version (see doc/fluid.md).
+      /// @p comm: the ranks sharing the grid (slabs along the last axis).
       explicit NavierStokesSolver(const MPI_Comm comm = MPI_COMM_WORLD);
 
       /// Declares the subsection "Fluid" (grid, boundaries, time stepping).
