@@ -15,6 +15,8 @@ main(int argc, char **argv)
   const CavityResult r = run_cavity(n, std::string(FDAS_SOURCE_DIR) + "/tests/data/ghia_re100.csv", 1e-6, 80,
                                     argc > 2, "measure");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+    return 0;
   std::cout << "cells = " << n << "^2, steps = " << r.steps << ", t = " << r.time << ", |du/dt| = " << r.change_rate
             << ", wall time = " << wall << " s, steps/s = " << r.steps / wall << std::endl;
   std::cout << "result: max deviation from Ghia u(0.5,y) v(x,0.5) = " << r.max_deviation

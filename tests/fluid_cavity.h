@@ -73,8 +73,8 @@ run_cavity(const unsigned int n, const std::string &ghia_file, const double tol 
           double m = 0;
           for (std::size_t i = 0; i < u_prev.size(); ++i)
             m = std::max(m, std::abs(s->velocity(0)[i] - u_prev[i]));
-          r.change_rate = m / (s->time() - t_prev);
-          if (verbose)
+          r.change_rate = Utilities::MPI::max(m, MPI_COMM_WORLD) / (s->time() - t_prev);
+          if (verbose && Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
             std::cout << "t = " << s->time() << " |du/dt| = " << r.change_rate << " CFL = " << s->cfl()
                       << std::endl;
           u_prev = s->velocity(0);
@@ -101,13 +101,13 @@ run_cavity(const unsigned int n, const std::string &ghia_file, const double tol 
       const unsigned int                   c = (line == "u_vertical" ? 0 : 1);
       fdas::Coupling::KernelInterpolation<2> interp;
       interp.select_kernel("linear hat");
-      interp.reinit(s->lattice(c), pts);
+      interp.reinit(s->lattice(c), pts, MPI_COMM_WORLD); // same points on every rank
       std::vector<double> val;
       interp.interpolate(s->velocity(c), val);
       for (std::size_t i = 0; i < pts.size(); ++i)
         {
           r.max_deviation = std::max(r.max_deviation, std::abs(val[i] - ref[i]));
-          if (verbose)
+          if (verbose && Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
             std::cout << line << " " << pts[i] << " fdas " << val[i] << " Ghia " << ref[i] << std::endl;
         }
     }

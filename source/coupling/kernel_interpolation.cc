@@ -46,11 +46,13 @@ namespace fdas
     template <int dim>
     void
     KernelInterpolation<dim>::reinit(const Fluid::Lattice<dim>             &L,
-                                     const std::vector<dealii::Point<dim>> &markers)
+                                     const std::vector<dealii::Point<dim>> &markers,
+                                     const MPI_Comm                         comm)
     {
       AssertThrow(the_kernel, dealii::ExcMessage("KernelInterpolation: no kernel selected"));
-      n_mark = markers.size();
-      inv_hd = std::pow(L.h, -double(dim));
+      mpi_comm = comm;
+      n_mark   = markers.size();
+      inv_hd   = std::pow(L.h, -double(dim));
       offsets.resize(n_mark * dim * width);
       weights.resize(n_mark * dim * width);
       const double half = 0.5 * width - 1.0;
@@ -63,11 +65,14 @@ namespace fdas
             for (unsigned int j = 0; j < width; ++j)
               {
                 int l = base + int(j);
-                // Wrap only where the whole periodic axis is stored (not across slabs).
-                if (L.period[a] > 0 && L.n_stored[a] >= L.period[a] + 2 * L.n_ghost)
+                if (L.period[a] > 0)
                   l = ((l % int(L.period[a])) + int(L.period[a])) % int(L.period[a]);
                 const int st = l - L.first_index[a] + int(L.n_ghost);
-                if (st < 0 || st >= int(L.n_stored[a]))
+                const std::size_t k = (m * dim + a) * width + j;
+                // The grid ends (plus ghost layers) bound the support on a non-periodic axis.
+                const bool outside_domain =
+                  L.period[a] == 0 && (l < -int(L.n_ghost) || l >= int(L.n_global[a] + L.n_ghost));
+                if (outside_domain)
                   {
                     std::ostringstream msg;
                     msg << "marker " << m << " at " << markers[m]
@@ -75,9 +80,10 @@ namespace fdas
                         << a << "); enlarge the fluid box.";
                     AssertThrow(false, dealii::ExcMessage(msg.str()));
                   }
-                const std::size_t k = (m * dim + a) * width + j;
-                offsets[k]          = std::size_t(st) * L.stride[a];
-                weights[k]          = the_kernel->phi(s - (base + int(j)));
+                // Points of another rank's slab get zero weight here (owner computes).
+                const bool owned = (l >= L.owned_begin[a] && l < L.owned_end[a]);
+                offsets[k]       = owned ? std::size_t(st) * L.stride[a] : 0;
+                weights[k]       = owned ? the_kernel->phi(s - (base + int(j))) : 0.0;
               }
           }
     }
@@ -117,6 +123,10 @@ namespace fdas
             }
           values[m] = v;
         }
+      int n_ranks = 1;
+      MPI_Comm_size(mpi_comm, &n_ranks);
+      if (n_ranks > 1)
+        MPI_Allreduce(MPI_IN_PLACE, values.data(), n_mark, MPI_DOUBLE, MPI_SUM, mpi_comm);
     }
 
 

@@ -134,6 +134,10 @@ namespace fdas
           const unsigned int n_local = slab ? local_end - local_begin : cells[a];
           L.n_stored[a]      = n_local + (face ? 1 : 0) + 2 * n_ghost;
           L.first_index[a]   = slab ? int(local_begin) : 0;
+          const int n_points = cells[a] + (face ? 1 : 0);
+          L.n_global[a]      = n_points;
+          L.owned_begin[a]   = (slab && local_begin > 0) ? int(local_begin) : -int(n_ghost);
+          L.owned_end[a]     = (slab && local_end < cells[a]) ? int(local_end) : n_points + int(n_ghost);
           L.stride[a]        = stride;
           stride            *= L.n_stored[a];
           L.period[a]        = periodic[a] ? cells[a] : 0;

@@ -2,6 +2,7 @@
 #define fdas_coupling_kernel_interpolation_h
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/point.h>
 
 #include <fdas/coupling/delta_kernel.h>
@@ -48,11 +49,18 @@ namespace fdas
         return *the_kernel;
       }
 
-      /// Computes the weights of @p markers (lab coordinates) on @p lattice.
+      /**
+       * Computes the weights of @p markers (lab coordinates) on @p lattice.
+       * In parallel (slabs), pass the same markers on every rank of @p comm:
+       * each rank keeps the support points it owns, spread() adds only to
+       * them and interpolate() sums the parts over @p comm.
+       */
       void
-      reinit(const Fluid::Lattice<dim> &lattice, const std::vector<dealii::Point<dim>> &markers);
+      reinit(const Fluid::Lattice<dim>             &lattice,
+             const std::vector<dealii::Point<dim>> &markers,
+             const MPI_Comm                         comm = MPI_COMM_SELF);
 
-      /// values[m] = interpolated @p field at marker m.
+      /// values[m] = interpolated @p field at marker m (collective over the reinit() communicator).
       void
       interpolate(const std::vector<double> &field, std::vector<double> &values) const;
 
@@ -74,6 +82,7 @@ namespace fdas
       unsigned int                      width  = 0;
       std::size_t                       n_mark = 0;
       double                            inv_hd = 1;
+      MPI_Comm                          mpi_comm = MPI_COMM_SELF;
       // Per marker and axis: width storage offsets (index * stride) and weights.
       std::vector<std::size_t>          offsets;
       std::vector<double>               weights;

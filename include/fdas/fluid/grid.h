@@ -39,6 +39,11 @@ namespace fdas
       unsigned int n_ghost = 0;
       /// Logical index of the first stored non-ghost point per axis (slab start on the last axis).
       std::array<int, dim> first_index{};
+      /// Logical range [owned_begin, owned_end) of the points this rank owns (ghosts
+      /// beyond a physical boundary included; on the slab axis the slab only).
+      std::array<int, dim> owned_begin{}, owned_end{};
+      /// Number of logical points per axis of the whole grid (cells, or cells + 1 for faces).
+      std::array<unsigned int, dim> n_global{};
 
       /// Total number of stored values.
       std::size_t
