@@ -4,7 +4,8 @@
 //  - 2D and 3D tensor products on a face lattice (periodic box) and a cell
 //    lattice (non-periodic box): interpolation of constant and linear fields
 //    is exact, and <spread F, u>_grid = <F, interpolate u>_markers (the
-//    adjoint identity, weights JxW) to round-off.
+//    adjoint identity, weights JxW) to round-off. On several ranks the last
+//    axis is split into slabs (owner-computes spreading, summed interpolation).
 #include <deal.II/base/utilities.h>
 
 #include <fdas/coupling/kernel_interpolation.h>
@@ -94,7 +95,7 @@ namespace
       }
     Coupling::KernelInterpolation<dim> interp;
     interp.select_kernel(name);
-    interp.reinit(L, markers);
+    interp.reinit(L, markers, MPI_COMM_WORLD); // the same markers on every rank
 
     // Fields sampled at every stored point (ghosts included).
     std::vector<double> one(L.size()), lin(L.size()), rnd(L.size());
@@ -103,13 +104,18 @@ namespace
         std::array<int, dim> l;
         std::size_t          r = i;
         for (unsigned int a = 0; a < dim; ++a)
-          l[a] = int(r % L.n_stored[a]) - int(L.n_ghost), r /= L.n_stored[a];
+          l[a] = int(r % L.n_stored[a]) - int(L.n_ghost) + L.first_index[a], r /= L.n_stored[a];
         const Point<dim> x = L.position(l);
         one[i]             = 1;
         lin[i]             = 0.5;
         for (unsigned int a = 0; a < dim; ++a)
           lin[i] += (0.7 + 0.3 * a) * x[a];
-        rnd[i] = 2 * uniform(rng) - 1;
+        // A field of the position only: the same on every rank (no draws from rng).
+        double hsh = 0.3;
+        for (unsigned int a = 0; a < dim; ++a)
+          hsh += (a == 0 ? 12.9898 : a == 1 ? 78.233 : 37.719) * l[a];
+        const double v = std::sin(hsh) * 43758.5453;
+        rnd[i]         = 2 * (v - std::floor(v)) - 1;
       }
     std::vector<double> v;
     interp.interpolate(one, v);
@@ -134,12 +140,14 @@ namespace
     double lhs = 0, rhs = 0;
     for (std::size_t i = 0; i < L.size(); ++i)
       lhs += f[i] * rnd[i] * std::pow(L.h, dim);
+    lhs = Utilities::MPI::sum(lhs, MPI_COMM_WORLD);
     for (std::size_t m = 0; m < markers.size(); ++m)
       rhs += F[m] * v[m] * JxW[m];
     // Spreading conserves the total force (sum of weights 1), no loss across periodic faces.
     double total_grid = 0, total_markers = 0;
     for (std::size_t i = 0; i < L.size(); ++i)
       total_grid += f[i] * std::pow(L.h, dim);
+    total_grid = Utilities::MPI::sum(total_grid, MPI_COMM_WORLD);
     for (std::size_t m = 0; m < markers.size(); ++m)
       total_markers += F[m] * JxW[m];
 
