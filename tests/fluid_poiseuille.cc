@@ -3,6 +3,10 @@
 // steady state must stay exact to round-off for 20 steps:
 //  (a) periodic in x, driven by the body force f_x = 8/Re (2D and 3D, z periodic);
 //  (b) parabolic inflow at x = 0, outflow (p = 0) at x = 2, p = (8/Re)(2 - x).
+// Plus the decaying no-slip modes u = sin(pi y) exp(-pi^2 t) (2D channel) and
+// u = sin(pi y) sin(pi z) exp(-2 pi^2 t) (3D duct: the second tangential wall
+// axis uses the linear closure), Re = 1, T = 0.1, dt = h^2/4: spatial order
+// >= 1.9 on the finest pair of 16, 32, 64 (2D) and 8, 16, 32 (3D) cells across.
 #include "../tests/fluid_common.h"
 #include "../tests/tests.h"
 
@@ -67,6 +71,53 @@ namespace
     check(e < 1e-12 && ep < 1e-10, "Poiseuille exact to round-off (" + name + ")",
           "velocity error " + std::to_string(e) + " pressure error " + std::to_string(ep));
   }
+  template <int dim>
+  void
+  decay_mode()
+  {
+    std::vector<double> e;
+    const std::vector<unsigned int> sizes = (dim == 2 ? std::vector<unsigned int>{16, 32, 64} :
+                                                       std::vector<unsigned int>{8, 16, 32});
+    for (const unsigned int n : sizes)
+      {
+        const double h  = 1.0 / n;
+        const double dt = 0.1 / std::ceil(0.1 / (0.25 * h * h)); // CN time error O(h^4), far below h^2
+        std::string  text = "subsection Fluid\n set Reynolds number = 1\n set Time step = " + num(dt) +
+                           "\n set FFTW planning = estimate\n subsection Grid\n  set Box size = " +
+                           (dim == 2 ? "0.25, 1" : "0.25, 1, 1") + "\n  set Cells along x = " + std::to_string(n / 4) +
+                           "\n end\n";
+        const std::string zero = dim == 2 ? "0; 0" : "0; 0; 0";
+        for (unsigned int a = 1; a < dim; ++a)
+          for (const std::string side : {"-", "+"})
+            text += std::string(" subsection Boundary ") + "xyz"[a] + side + "\n  set Type = velocity\n  set Velocity = " +
+                    zero + "\n end\n";
+        text += "end\n";
+        auto                s = make_solver<dim>(text);
+        LambdaFunction<dim> u([](const Point<dim> &x, unsigned int c, double t) {
+          if (c != 0)
+            return 0.0;
+          double v = std::sin(M_PI * x[1]);
+          if (dim == 3)
+            v *= std::sin(M_PI * x[dim - 1]);
+          return v * std::exp(-(dim - 1) * M_PI * M_PI * t);
+        });
+        s->set_initial_velocity(u);
+        while (s->time() < 0.1 - 1e-12)
+          s->step();
+        e.push_back(velocity_error(*s, u));
+        deallog << "n = " << n << " error = " << std::setprecision(4) << e.back() << std::endl;
+      }
+    for (unsigned int i = 1; i < e.size(); ++i)
+      {
+        const double order = std::log2(e[i - 1] / e[i]);
+        deallog << dim << (dim == 2 ? "D channel" : "D duct") << " decay mode: spatial order = " << std::fixed
+                << std::setprecision(2) << order << std::defaultfloat << std::endl;
+        // The wall rows add an O(h^3) term (the quadratic closure errs by u''' h^3):
+        // the order approaches 2 from below, so the finest pair is checked.
+        if (i + 1 == e.size())
+          check(order >= 1.9, "observed spatial order on the finest pair >= 1.9");
+      }
+  }
 } // namespace
 
 int
@@ -78,5 +129,7 @@ main(int argc, char **argv)
   run<2>(true);
   run<3>(false);
   run<3>(true);
+  decay_mode<2>();
+  decay_mode<3>();
   return n_failed_checks() != 0;
 }
