@@ -1,0 +1,560 @@
+#include <deal.II/base/exceptions.h>
+
+#include <fdas/fluid/separable_solver.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace fdas
+{
+  namespace Fluid
+  {
+    template <int dim>
+    SeparableSolver<dim>::~SeparableSolver()
+    {
+      free();
+    }
+
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::free()
+    {
+      if (forward_plan)
+        fftw_destroy_plan(forward_plan);
+      if (backward_plan)
+        fftw_destroy_plan(backward_plan);
+      if (buffer)
+        fftw_free(buffer);
+      if (column_forward)
+        fftw_destroy_plan(column_forward);
+      if (column_backward)
+        fftw_destroy_plan(column_backward);
+      if (columns)
+        fftw_free(columns);
+      forward_plan = backward_plan = nullptr;
+      column_forward = column_backward = nullptr;
+      buffer = columns = nullptr;
+    }
+
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::reinit(const std::array<AxisOperator, dim> &axes,
+                                 const unsigned int                   fftw_flags)
+    {
+      free();
+      n_ranks          = 1;
+      rank             = 0;
+      ops              = axes;
+      tridiagonal_axis = -1;
+      n_total          = 1;
+      scale            = 1;
+      for (unsigned int a = 0; a < dim; ++a)
+        {
+          AssertThrow(ops[a].n > 0, dealii::ExcMessage("empty axis in SeparableSolver"));
+          n_total *= ops[a].n;
+          if (ops[a].tridiagonal)
+            {
+              AssertThrow(tridiagonal_axis < 0,
+                          dealii::ExcMessage("SeparableSolver: at most one tridiagonal axis"));
+              tridiagonal_axis = a;
+              AssertThrow(ops[a].diag.size() == ops[a].n, dealii::ExcInternalError());
+            }
+          else
+            {
+              AssertThrow(ops[a].eigenvalues.size() == ops[a].n, dealii::ExcInternalError());
+              scale /= ops[a].normalization;
+            }
+        }
+      buffer = fftw_alloc_real(n_total);
+      std::memset(buffer, 0, n_total * sizeof(double));
+
+      // Guru interface: transform the diagonalized axes, loop over the tridiagonal one.
+      std::vector<fftw_iodim>    dims, loops;
+      std::vector<fftw_r2r_kind> fwd, bwd;
+      std::size_t                stride = 1;
+      std::array<std::size_t, dim> strides;
+      for (unsigned int a = 0; a < dim; ++a)
+        {
+          strides[a] = stride;
+          stride *= ops[a].n;
+        }
+      // FFTW wants the slowest axis first; our last axis is the slowest.
+      for (int a = dim - 1; a >= 0; --a)
+        {
+          fftw_iodim d;
+          d.n  = ops[a].n;
+          d.is = d.os = strides[a];
+          if (ops[a].tridiagonal)
+            loops.push_back(d);
+          else
+            {
+              dims.push_back(d);
+              fwd.push_back(ops[a].forward);
+              bwd.push_back(ops[a].backward);
+            }
+        }
+      if (!dims.empty())
+        {
+          forward_plan  = fftw_plan_guru_r2r(dims.size(), dims.data(), loops.size(), loops.data(),
+                                            buffer, buffer, fwd.data(), fftw_flags);
+          backward_plan = fftw_plan_guru_r2r(dims.size(), dims.data(), loops.size(), loops.data(),
+                                             buffer, buffer, bwd.data(), fftw_flags);
+          AssertThrow(forward_plan && backward_plan,
+                      dealii::ExcMessage("FFTW could not plan the separable solver"));
+        }
+      std::memset(buffer, 0, n_total * sizeof(double));
+      if (tridiagonal_axis >= 0)
+        {
+          thomas_c.resize(ops[tridiagonal_axis].n);
+          thomas_d.resize(ops[tridiagonal_axis].n);
+        }
+    }
+
+
+    namespace
+    {
+      // Thomas algorithm for (a - b shift) x - b T x = scale * x along one line.
+      inline void
+      thomas(double *x, const std::size_t s, const AxisOperator &op, const double a, const double b,
+             const double shift, const double scale, std::vector<double> &c, std::vector<double> &d)
+      {
+        const unsigned int nt    = op.n;
+        const double       diag0 = a - b * (shift + op.diag[0]);
+        c[0]                     = (nt > 1 ? -b * op.upper[0] / diag0 : 0.0);
+        d[0]                     = x[0] * scale / diag0;
+        for (unsigned int q = 1; q < nt; ++q)
+          {
+            const double lo  = -b * op.lower[q];
+            const double den = a - b * (shift + op.diag[q]) - lo * c[q - 1];
+            c[q]             = (q + 1 < nt ? -b * op.upper[q] / den : 0.0);
+            d[q]             = (x[q * s] * scale - lo * d[q - 1]) / den;
+          }
+        x[(nt - 1) * s] = d[nt - 1];
+        for (int q = int(nt) - 2; q >= 0; --q)
+          x[q * s] = d[q] - c[q] * x[(q + 1) * s];
+      }
+    } // namespace
+
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::reinit(const std::array<AxisOperator, dim> &axes,
+                                 const unsigned int                   fftw_flags,
+                                 const MPI_Comm                       comm,
+                                 const unsigned int                   local_begin,
+                                 const unsigned int                   local_size)
+    {
+      int size = 1;
+      MPI_Comm_size(comm, &size);
+      if (size == 1)
+        {
+          reinit(axes, fftw_flags);
+          return;
+        }
+      free();
+      mpi_comm = comm;
+      n_ranks  = size;
+      MPI_Comm_rank(comm, &rank);
+      ops              = axes;
+      tridiagonal_axis = -1;
+      scale            = 1;
+      n_columns        = 1;
+      for (unsigned int a = 0; a < dim; ++a)
+        {
+          AssertThrow(ops[a].n > 0, dealii::ExcMessage("empty axis in SeparableSolver"));
+          if (a + 1 < dim)
+            n_columns *= ops[a].n;
+          if (ops[a].tridiagonal)
+            {
+              AssertThrow(tridiagonal_axis < 0,
+                          dealii::ExcMessage("SeparableSolver: at most one tridiagonal axis"));
+              tridiagonal_axis = a;
+            }
+          else
+            scale /= ops[a].normalization;
+        }
+      row_begin.resize(n_ranks);
+      row_size.resize(n_ranks);
+      const int rb = local_begin, rs = local_size;
+      MPI_Allgather(&rb, 1, MPI_INT, row_begin.data(), 1, MPI_INT, comm);
+      MPI_Allgather(&rs, 1, MPI_INT, row_size.data(), 1, MPI_INT, comm);
+      col_begin.resize(n_ranks);
+      col_size.resize(n_ranks);
+      const std::size_t block = (n_columns + n_ranks - 1) / n_ranks;
+      for (int r = 0; r < n_ranks; ++r)
+        {
+          col_begin[r] = std::min(n_columns, r * block);
+          col_size[r]  = std::min(n_columns, (r + 1) * block) - col_begin[r];
+        }
+      const std::size_t n_last = ops[dim - 1].n;
+      n_total                  = n_columns * local_size;
+      buffer                   = fftw_alloc_real(std::max<std::size_t>(n_total, 1));
+      columns                  = fftw_alloc_real(std::max<std::size_t>(col_size[rank] * n_last, 1));
+
+      // Slab plan: the transformed axes among the first dim-1, looping over the rest.
+      std::vector<fftw_iodim>    dims, loops;
+      std::vector<fftw_r2r_kind> fwd, bwd;
+      std::size_t                stride = 1;
+      for (unsigned int a = 0; a + 1 < dim; ++a)
+        {
+          fftw_iodim d;
+          d.n  = ops[a].n;
+          d.is = d.os = stride;
+          stride *= ops[a].n;
+          if (ops[a].tridiagonal)
+            loops.push_back(d);
+          else
+            {
+              dims.insert(dims.begin(), d);
+              fwd.insert(fwd.begin(), ops[a].forward);
+              bwd.insert(bwd.begin(), ops[a].backward);
+            }
+        }
+      fftw_iodim last;
+      last.n  = local_size;
+      last.is = last.os = n_columns;
+      loops.push_back(last);
+      if (!dims.empty() && local_size > 0)
+        {
+          forward_plan  = fftw_plan_guru_r2r(dims.size(), dims.data(), loops.size(), loops.data(),
+                                            buffer, buffer, fwd.data(), fftw_flags);
+          backward_plan = fftw_plan_guru_r2r(dims.size(), dims.data(), loops.size(), loops.data(),
+                                             buffer, buffer, bwd.data(), fftw_flags);
+          AssertThrow(forward_plan && backward_plan,
+                      dealii::ExcMessage("FFTW could not plan the separable solver"));
+        }
+      // Column plan: the last axis, contiguous over the columns of this rank.
+      if (!ops[dim - 1].tridiagonal && col_size[rank] > 0)
+        {
+          fftw_iodim d, l;
+          d.n  = n_last;
+          d.is = d.os = col_size[rank];
+          l.n         = col_size[rank];
+          l.is = l.os = 1;
+          column_forward  = fftw_plan_guru_r2r(1, &d, 1, &l, columns, columns, &ops[dim - 1].forward, fftw_flags);
+          column_backward = fftw_plan_guru_r2r(1, &d, 1, &l, columns, columns, &ops[dim - 1].backward, fftw_flags);
+          AssertThrow(column_forward && column_backward,
+                      dealii::ExcMessage("FFTW could not plan the separable solver"));
+        }
+      std::memset(buffer, 0, std::max<std::size_t>(n_total, 1) * sizeof(double));
+      unsigned int nmax = 1;
+      for (unsigned int a = 0; a < dim; ++a)
+        nmax = std::max(nmax, ops[a].n);
+      thomas_c.resize(nmax);
+      thomas_d.resize(nmax);
+
+      // All-to-all layouts: slabs (rows of the last axis) <-> column chunks.
+      counts_a.resize(n_ranks);
+      displs_a.resize(n_ranks);
+      counts_b.resize(n_ranks);
+      displs_b.resize(n_ranks);
+      int off = 0;
+      for (int r = 0; r < n_ranks; ++r)
+        {
+          counts_a[r] = local_size * col_size[r]; // my rows, r's columns (packed)
+          displs_a[r] = off;
+          off += counts_a[r];
+          counts_b[r] = row_size[r] * col_size[rank]; // r's rows, my columns (contiguous)
+          displs_b[r] = row_begin[r] * col_size[rank];
+        }
+      pack.resize(std::max(off, 1));
+    }
+
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::transpose_to_columns()
+    {
+      const int rows = row_size[rank];
+      for (int r = 0; r < n_ranks; ++r)
+        {
+          double *p = pack.data() + displs_a[r];
+          for (int k = 0; k < rows; ++k)
+            for (int j = 0; j < col_size[r]; ++j)
+              *p++ = buffer[col_begin[r] + j + n_columns * k];
+        }
+      MPI_Alltoallv(pack.data(), counts_a.data(), displs_a.data(), MPI_DOUBLE, columns, counts_b.data(),
+                    displs_b.data(), MPI_DOUBLE, mpi_comm);
+    }
+
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::transpose_to_slabs()
+    {
+      MPI_Alltoallv(columns, counts_b.data(), displs_b.data(), MPI_DOUBLE, pack.data(), counts_a.data(),
+                    displs_a.data(), MPI_DOUBLE, mpi_comm);
+      const int rows = row_size[rank];
+      for (int r = 0; r < n_ranks; ++r)
+        {
+          const double *p = pack.data() + displs_a[r];
+          for (int k = 0; k < rows; ++k)
+            for (int j = 0; j < col_size[r]; ++j)
+              buffer[col_begin[r] + j + n_columns * k] = *p++;
+        }
+    }
+
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::solve_distributed(const double a, const double b)
+    {
+      const unsigned int  L      = dim - 1;
+      const AxisOperator &olast  = ops[L];
+      const std::size_t   n_last = olast.n;
+      const int           nc     = col_size[rank];
+      // Eigenvalue sum of the first dim-1 axes (except the tridiagonal one) of global column J.
+      auto column_shift = [&](std::size_t J, const int skip) {
+        double s = 0;
+        for (unsigned int d = 0; d < L; ++d)
+          {
+            const std::size_t i = J % ops[d].n;
+            J /= ops[d].n;
+            if (int(d) != skip)
+              s += ops[d].eigenvalues[i];
+          }
+        return s;
+      };
+
+      if (forward_plan)
+        fftw_execute(forward_plan);
+      transpose_to_columns();
+      if (column_forward)
+        fftw_execute(column_forward);
+      if (tridiagonal_axis < 0 || tridiagonal_axis == int(L))
+        {
+          for (int j = 0; j < nc; ++j)
+            {
+              const double shift = column_shift(col_begin[rank] + j, -1);
+              if (tridiagonal_axis < 0)
+                for (std::size_t k = 0; k < n_last; ++k)
+                  {
+                    const double den = a - b * (shift + olast.eigenvalues[k]);
+                    double      &x   = columns[j + nc * k];
+                    x                = (den != 0.0 ? x * scale / den : 0.0);
+                  }
+              else
+                thomas(columns + j, nc, olast, a, b, shift, scale, thomas_c, thomas_d);
+            }
+          if (column_backward)
+            fftw_execute(column_backward);
+          transpose_to_slabs();
+        }
+      else
+        {
+          // Tridiagonal axis t among the local ones: back to slabs, last axis now spectral.
+          transpose_to_slabs();
+          const unsigned int t      = tridiagonal_axis;
+          std::size_t        stride = 1;
+          for (unsigned int d = 0; d < t; ++d)
+            stride *= ops[d].n;
+          const int rows = row_size[rank];
+          for (int k = 0; k < rows; ++k)
+            for (std::size_t J = 0; J < n_columns; ++J)
+              {
+                if ((J / stride) % ops[t].n != 0)
+                  continue; // one call per line along t
+                const double shift = column_shift(J, t) + olast.eigenvalues[row_begin[rank] + k];
+                thomas(buffer + J + n_columns * k, stride, ops[t], a, b, shift, scale, thomas_c, thomas_d);
+              }
+          transpose_to_columns();
+          if (column_backward)
+            fftw_execute(column_backward);
+          transpose_to_slabs();
+        }
+      if (backward_plan)
+        fftw_execute(backward_plan);
+    }
+
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::solve(const double a, const double b)
+    {
+      if (n_ranks > 1)
+        {
+          solve_distributed(a, b);
+          return;
+        }
+      if (forward_plan)
+        fftw_execute(forward_plan);
+
+      // Pad to three axes so one loop nest serves 2D and 3D.
+      std::array<unsigned int, 3>        n{{1, 1, 1}};
+      std::array<const double *, 3>      lam;
+      static const double                zero = 0;
+      for (unsigned int d = 0; d < 3; ++d)
+        lam[d] = &zero;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          n[d]   = ops[d].n;
+          lam[d] = (ops[d].tridiagonal ? nullptr : ops[d].eigenvalues.data());
+        }
+
+      if (tridiagonal_axis < 0)
+        {
+          std::size_t idx = 0;
+          for (unsigned int k = 0; k < n[2]; ++k)
+            {
+              const double lk = (dim == 3 ? lam[2][k] : 0.0);
+              for (unsigned int j = 0; j < n[1]; ++j)
+                {
+                  const double ljk = lk + lam[1][j];
+                  for (unsigned int i = 0; i < n[0]; ++i, ++idx)
+                    {
+                      const double den = a - b * (ljk + lam[0][i]);
+                      buffer[idx]      = (den != 0.0 ? buffer[idx] * scale / den : 0.0);
+                    }
+                }
+            }
+        }
+      else
+        {
+          // Thomas algorithm along the tridiagonal axis t for every line.
+          const unsigned int  t  = tridiagonal_axis;
+          const AxisOperator &op = ops[t];
+          std::array<std::size_t, 3> stride{{1, 1, 1}};
+          stride[0] = 1;
+          stride[1] = n[0];
+          stride[2] = std::size_t(n[0]) * n[1];
+          std::array<unsigned int, 3> m = n;
+          m[t]                          = 1;
+          for (unsigned int k = 0; k < m[2]; ++k)
+            for (unsigned int j = 0; j < m[1]; ++j)
+              for (unsigned int i = 0; i < m[0]; ++i)
+                {
+                  const std::array<unsigned int, 3> l{{i, j, k}};
+                  double                            shift = 0;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    if (d != t)
+                      shift += lam[d][l[d]];
+                  const std::size_t base = i * stride[0] + j * stride[1] + k * stride[2];
+                  const std::size_t s    = stride[t];
+                  const unsigned int nt  = op.n;
+                  // Forward sweep.
+                  double diag0 = a - b * (shift + op.diag[0]);
+                  thomas_c[0]  = (nt > 1 ? -b * op.upper[0] / diag0 : 0.0);
+                  thomas_d[0]  = buffer[base] * scale / diag0;
+                  for (unsigned int q = 1; q < nt; ++q)
+                    {
+                      const double lo  = -b * op.lower[q];
+                      const double den = a - b * (shift + op.diag[q]) - lo * thomas_c[q - 1];
+                      thomas_c[q]      = (q + 1 < nt ? -b * op.upper[q] / den : 0.0);
+                      thomas_d[q]      = (buffer[base + q * s] * scale - lo * thomas_d[q - 1]) / den;
+                    }
+                  // Back substitution.
+                  buffer[base + (nt - 1) * s] = thomas_d[nt - 1];
+                  for (int q = int(nt) - 2; q >= 0; --q)
+                    buffer[base + q * s] = thomas_d[q] - thomas_c[q] * buffer[base + (q + 1) * s];
+                }
+        }
+
+      if (backward_plan)
+        fftw_execute(backward_plan);
+    }
+
+    AxisDiscretization
+    second_difference(const unsigned int n, const AxisEnd low, const AxisEnd high, const bool face,
+                    const bool tridiagonal, const bool quadratic, const double h)
+    {
+      AxisDiscretization s;
+      AxisOperator     &op  = s.op;
+      const double      ih2 = 1.0 / (h * h);
+      const double      pi  = M_PI;
+      auto eig = [&](const unsigned int m, const auto &theta) {
+        op.n = m;
+        op.eigenvalues.resize(m);
+        for (unsigned int k = 0; k < m; ++k)
+          op.eigenvalues[k] = -(2.0 - 2.0 * std::cos(theta(k))) * ih2;
+      };
+      if (low == AxisEnd::periodic)
+        {
+          eig(n, [&](unsigned int k) { return 2 * pi * k / n; });
+          op.forward       = FFTW_R2HC;
+          op.backward      = FFTW_HC2R;
+          op.normalization = n;
+          s.begin          = 0;
+          s.end            = n;
+          return s;
+        }
+      const bool lD = (low == AxisEnd::dirichlet), hD = (high == AxisEnd::dirichlet);
+      op.normalization = 2.0 * n;
+      if (face)
+        {
+          // Vertex-centred along the axis: Dirichlet faces are not unknowns.
+          if (lD && hD)
+            {
+              eig(n - 1, [&](unsigned int k) { return pi * (k + 1.0) / n; });
+              op.forward = op.backward = FFTW_RODFT00;
+              s.begin = 1, s.end = n;
+            }
+          else if (lD && !hD)
+            {
+              eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
+              op.forward = FFTW_RODFT01, op.backward = FFTW_RODFT10;
+              s.begin = 1, s.end = n + 1;
+            }
+          else if (!lD && hD)
+            {
+              eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
+              op.forward = FFTW_REDFT01, op.backward = FFTW_REDFT10;
+              s.begin = 0, s.end = n;
+            }
+          else
+            {
+              eig(n + 1, [&](unsigned int k) { return pi * double(k) / n; });
+              op.forward = op.backward = FFTW_REDFT00;
+              s.begin = 0, s.end = n + 1;
+            }
+          return s;
+        }
+      s.begin = 0;
+      s.end   = n;
+      if (tridiagonal)
+        {
+          // Cell-centred, quadratic (or linear) wall closure: not a trig
+          // eigenbasis, so this axis is solved by the Thomas algorithm.
+          op.tridiagonal = true;
+          op.n           = n;
+          op.lower.assign(n, ih2);
+          op.upper.assign(n, ih2);
+          op.diag.assign(n, -2 * ih2);
+          const double dq = quadratic ? -4.0 : -3.0, oq = quadratic ? 4.0 / 3.0 : 1.0;
+          op.diag[0]     = (lD ? dq : -1.0) * ih2;
+          op.upper[0]    = (lD ? oq : 1.0) * ih2;
+          op.diag[n - 1] = (hD ? dq : -1.0) * ih2;
+          op.lower[n - 1] = (hD ? oq : 1.0) * ih2;
+          op.lower[0]     = 0;
+          op.upper[n - 1] = 0;
+          return s;
+        }
+      if (lD && hD)
+        {
+          eig(n, [&](unsigned int k) { return pi * (k + 1.0) / n; });
+          op.forward = FFTW_RODFT10, op.backward = FFTW_RODFT01;
+        }
+      else if (lD && !hD)
+        {
+          eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
+          op.forward = op.backward = FFTW_RODFT11;
+        }
+      else if (!lD && hD)
+        {
+          eig(n, [&](unsigned int k) { return pi * (k + 0.5) / n; });
+          op.forward = op.backward = FFTW_REDFT11;
+        }
+      else
+        {
+          eig(n, [&](unsigned int k) { return pi * double(k) / n; });
+          op.forward = FFTW_REDFT10, op.backward = FFTW_REDFT01;
+        }
+      return s;
+    }
+
+
+    template class SeparableSolver<2>;
+    template class SeparableSolver<3>;
+  } // namespace Fluid
+} // namespace fdas
