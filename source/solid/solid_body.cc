@@ -609,7 +609,7 @@ namespace fdas
         {
           SolverControl                  control(1, 0);
           TrilinosWrappers::SolverDirect solver(
-            control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+            control, TrilinosWrappers::SolverDirect::AdditionalData(false, std::getenv("FDAS_AMESOS") ? std::getenv("FDAS_AMESOS") : "Amesos_Klu"));
           solver.solve(tangent, du, rhs);
         }
       else
