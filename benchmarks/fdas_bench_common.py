@@ -1,0 +1,69 @@
+"""Helpers shared by the benchmark drivers in this folder (run with /usr/bin/python3)."""
+import os
+import re
+import subprocess
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FDAS = os.path.join(ROOT, "build", "fdas")
+SCRATCH = os.path.join(ROOT, "build", "bench-scratch")
+
+RESULT_RE = re.compile(
+    r"^result:\s*(.+?)\s*=\s*(\S+)\s+reference\s*=\s*(\S+)\s+relative_error\s*=\s*(\S+)")
+
+
+def set_entry(text, name, value):
+    """Replaces the first 'set <name> = ...' line (keeping its indentation)."""
+    pattern = re.compile(r"^(\s*set\s+" + re.escape(name) + r"\s*=).*$", re.M)
+    new, n = pattern.subn(lambda m: m.group(1) + " " + str(value), text, count=1)
+    if n != 1:
+        raise RuntimeError("entry '%s' not found" % name)
+    return new
+
+
+def run_fdas(prm_text, tag, ranks=1, extra_env=None):
+    """Writes prm_text to SCRATCH/tag.prm with Output/Directory SCRATCH/tag-out,
+    runs fdas, returns (wall seconds, stdout text)."""
+    os.makedirs(SCRATCH, exist_ok=True)
+    outdir = os.path.join(SCRATCH, tag + "-out")
+    prm_text = set_entry(prm_text, "Directory", outdir)
+    prm = os.path.join(SCRATCH, tag + ".prm")
+    with open(prm, "w") as f:
+        f.write(prm_text)
+    cmd = [FDAS, prm]
+    env = dict(os.environ)
+    env.update({"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+                "OMP_NUM_THREADS": "1"})
+    if extra_env:
+        env.update(extra_env)
+    if ranks > 1:
+        cmd = ["mpirun", "-np", str(ranks), "--oversubscribe"] + cmd
+    t0 = time.perf_counter()
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       text=True, env=env, cwd=SCRATCH)
+    wall = time.perf_counter() - t0
+    with open(os.path.join(SCRATCH, tag + ".log"), "w") as f:
+        f.write(p.stdout)
+    if p.returncode != 0:
+        raise RuntimeError("fdas failed (%d) for %s:\n%s" % (p.returncode, tag, p.stdout[-3000:]))
+    return wall, p.stdout
+
+
+def parse_results(out):
+    res = {}
+    for line in out.splitlines():
+        m = RESULT_RE.match(line.strip())
+        if m:
+            name, val, ref, err = m.groups()
+            res[name] = (float(val), None if ref == "none" else float(ref), float(err))
+    return res
+
+
+def machine():
+    try:
+        out = subprocess.run(["lscpu"], stdout=subprocess.PIPE, text=True).stdout
+        model = [l.split(":", 1)[1].strip() for l in out.splitlines() if l.startswith("Model name")]
+        cpus = [l.split(":", 1)[1].strip() for l in out.splitlines() if l.startswith("CPU(s)")]
+        return "%s, %s vCPU" % (model[0] if model else "?", cpus[0] if cpus else "?")
+    except Exception:
+        return "unknown"
