@@ -71,6 +71,29 @@ struct EnableIfScalar<Sacado::ELRCacheFad::SFad<T, N>>
 {
   using type = Sacado::ELRCacheFad::SFad<T, N>;
 };
+template <typename S>
+struct EnableIfScalar<Sacado::Fad::Exp::GeneralFad<S>>
+{
+  using type = Sacado::Fad::Exp::GeneralFad<S>;
+};
+namespace internal
+{
+  template <typename S>
+  struct ProductTypeImpl<Sacado::Fad::Exp::GeneralFad<S>, double>
+  {
+    using type = Sacado::Fad::Exp::GeneralFad<S>;
+  };
+  template <typename S>
+  struct ProductTypeImpl<double, Sacado::Fad::Exp::GeneralFad<S>>
+  {
+    using type = Sacado::Fad::Exp::GeneralFad<S>;
+  };
+  template <typename S>
+  struct ProductTypeImpl<Sacado::Fad::Exp::GeneralFad<S>, Sacado::Fad::Exp::GeneralFad<S>>
+  {
+    using type = Sacado::Fad::Exp::GeneralFad<S>;
+  };
+} // namespace internal
 DEAL_II_NAMESPACE_CLOSE
 
 using namespace dealii;
@@ -135,6 +158,18 @@ namespace
       const Number ln_Je = std::log(determinant(Fe));
       const Number trC   = scalar_product(Fe, Fe);
       return 0.5 * Gn * (trC - double(dim)) - Gn * ln_Je;
+    }
+    /// The same energy with the moduli kept as doubles (no AD x AD products).
+    template <typename Number>
+    static Number
+    distortional_energy_dc(const Tensor<2, dim, Number> &Fe)
+    {
+      const Number ln_Je = std::log(determinant(Fe));
+      const Number trC   = scalar_product(Fe, Fe);
+      Number       psi   = trC - double(dim);
+      psi *= 0.5 * G;
+      psi -= G * ln_Je;
+      return psi;
     }
     template <typename Number>
     static Number
@@ -209,7 +244,7 @@ namespace
   /// doubles), so no AD arithmetic is spent on Fe = F Fa^-1; the chain rule to
   /// F is applied by hand: P = det(Fa) S Fa^-T, A_iJkL = det(Fa) C_iKkM
   /// Fa^-1_JK Fa^-1_LM with S = dpsi/dFe, C = d2psi/dFe2.
-  template <int dim, typename AD1, typename AD2>
+  template <int dim, typename AD1, typename AD2, bool double_constants = false>
   struct FeAD
   {
     static constexpr int n = dim * dim;
@@ -230,7 +265,9 @@ namespace
           else
             Fe[i][j] = AD2(n, i * dim + j, AD1(n, i * dim + j, Fe_d[i][j]));
       const Number psi = (part == EnergyPart::distortional) ?
-                           SeedAD<dim>::template distortional_energy<Number>(Fe) :
+                           (double_constants ?
+                              SeedAD<dim>::template distortional_energy_dc<Number>(Fe) :
+                              SeedAD<dim>::template distortional_energy<Number>(Fe)) :
                            SeedAD<dim>::template volumetric_energy<Number>(Fe);
       Tensor<2, dim> S;
       if constexpr (std::is_same_v<Number, AD1>)
@@ -607,9 +644,9 @@ namespace
     const NoMaterial<dim> none;
     constexpr int         nn = dim * dim;
     using S1                 = Sacado::Fad::SFad<double, nn>;
-    using E1                 = Sacado::ELRCacheFad::SFad<double, nn>;
-    const FeAD<dim, S1, Sacado::Fad::SFad<S1, nn>>         fe_ad;
-    const FeAD<dim, E1, Sacado::ELRCacheFad::SFad<E1, nn>> fe_elr;
+    using E1                 = Sacado::Fad::Exp::SFad<double, nn>;
+    const FeAD<dim, S1, Sacado::Fad::SFad<S1, nn>>       fe_ad;
+    const FeAD<dim, S1, Sacado::Fad::SFad<S1, nn>, true> fe_elr;
 
     // ---- verification: same matrix and residual
     TrilinosWrappers::SparseMatrix A_ad, A_seed;
@@ -661,7 +698,7 @@ namespace
                 dA_s, dr_s);
     std::printf("check: Fe-AD     vs closed form: |dA|_F/|A|_F = %.3e  |dr|/|r| = %.3e\n", dA_f,
                 dr_f);
-    std::printf("check: Fe-AD ELR vs closed form: |dA|_F/|A|_F = %.3e  |dr|/|r| = %.3e\n", dA_e,
+    std::printf("check: Fe-AD dbl vs closed form: |dA|_F/|A|_F = %.3e  |dr|/|r| = %.3e\n", dA_e,
                 dr_e);
 
     // ---- assembly timings, interleaved rounds, best of n_rep
@@ -682,7 +719,7 @@ namespace
                 "closed form %.4f  loops only (no material) %.4f\n",
                 n_rep, t_ad, t_seed, t_hand, t_none);
     std::printf("assembly residual+tangent, best of %u [s]: Fe-AD %.4f (ratio %.3f)  Fe-AD "
-                "ELRCacheFad %.4f (ratio %.3f)\n",
+                "double-moduli %.4f (ratio %.3f)\n",
                 n_rep, t_fe, t_fe / t_hand, t_elr, t_elr / t_hand);
     std::printf("assembly residual only,    best of %u [s]: plugin AD %.4f  closed form %.4f\n",
                 n_rep, t_ad_r, t_hand_r);
@@ -724,7 +761,7 @@ namespace
     const double m_elr_t  = time_points(fe_elr, true);
     const double m_fe_r   = time_points(fe_ad, false);
     const double m_elr_r  = time_points(fe_elr, false);
-    std::printf("material per point [ns]: Fe-AD tangent %.1f residual %.1f | Fe-AD ELRCacheFad "
+    std::printf("material per point [ns]: Fe-AD tangent %.1f residual %.1f | Fe-AD double-moduli "
                 "tangent %.1f residual %.1f\n",
                 m_fe_t, m_fe_r, m_elr_t, m_elr_r);
     std::printf("material per point [ns]: tangent: plugin AD %.1f  seed AD %.1f  closed form "

@@ -16,8 +16,14 @@ namespace fdas
      *   template <typename Number> Number distortional_energy(const Tensor<2,dim,Number> &Fe, material_id) const;
      *   template <typename Number> Number volumetric_energy(const Tensor<2,dim,Number> &Fe, material_id) const;
      *
-     * The independent variables are the dim^2 entries of the total F, so
-     * the chain rule through Fe = F Fa^-1 is part of the differentiation.
+     * The independent variables are the dim^2 entries of Fe = F Fa^-1
+     * (formed in doubles), so no AD arithmetic is spent on the product with
+     * Fa^-1; the chain rule to the total F is applied by hand afterwards:
+     *   P_iJ    = det(Fa) S_iK Fa^-1_JK,
+     *   A_iJkL  = det(Fa) C_iKkM Fa^-1_JK Fa^-1_LM,
+     * with S = dpsi/dFe and C = d2psi/dFe2 from AD (two O(dim^5) contractions
+     * in doubles). This halves the cost of the tangent against differentiating
+     * with respect to F (benchmarks/assembly_cost.cc, doc/assembly_cost.md).
      * A fixed-size (SFad) number per quadrature point keeps everything on the
      * stack: no allocation, and the compiler sees the loop lengths.
      */
@@ -75,37 +81,54 @@ namespace fdas
                   const EnergyPart              part,
                   Response<dim>                &response) const
       {
-        dealii::Tensor<2, dim, Number> F_ad, Fa_inv_ad;
+        const dealii::Tensor<2, dim>   Fe_value = F * Fa_inverse;
+        dealii::Tensor<2, dim, Number> Fe;
         for (unsigned int i = 0; i < dim; ++i)
           for (unsigned int j = 0; j < dim; ++j)
-            {
-              F_ad[i][j]      = independent<Number>(F[i][j], i * dim + j);
-              Fa_inv_ad[i][j] = Fa_inverse[i][j];
-            }
-        const dealii::Tensor<2, dim, Number> Fe   = F_ad * Fa_inv_ad;
-        const Derived                       &self = static_cast<const Derived &>(*this);
-        // Sacado: assign the scalar to a number before scaling (see DESIGN.md).
-        Number psi = (part == EnergyPart::distortional) ?
-                       self.template distortional_energy<Number>(Fe, id) :
-                       self.template volumetric_energy<Number>(Fe, id);
-        psi *= det_Fa;
+            Fe[i][j] = independent<Number>(Fe_value[i][j], i * dim + j);
+        const Derived &self = static_cast<const Derived &>(*this);
+        const Number   psi  = (part == EnergyPart::distortional) ?
+                                self.template distortional_energy<Number>(Fe, id) :
+                                self.template volumetric_energy<Number>(Fe, id);
 
-        for (unsigned int k = 0; k < n_independent; ++k)
-          {
-            if constexpr (std::is_same_v<Number, AD1>)
-              response.P[k / dim][k % dim] = psi.dx(k);
-            else
-              {
-                response.P[k / dim][k % dim] = psi.dx(k).val();
-                for (unsigned int l = 0; l < n_independent; ++l)
-                  response.A[k / dim][k % dim][l / dim][l % dim] =
-                    psi.dx(k).dx(l);
-              }
-          }
+        // S = dpsi/dFe; P = det(Fa) S Fa^-T.
+        dealii::Tensor<2, dim> S;
         if constexpr (std::is_same_v<Number, AD1>)
-          response.energy = psi.val();
+          {
+            for (unsigned int a = 0; a < n_independent; ++a)
+              S[a / dim][a % dim] = psi.dx(a);
+            response.energy = det_Fa * psi.val();
+          }
         else
-          response.energy = psi.val().val();
+          {
+            // T_iKkL = C_iKkM Fa^-1_LM, then A_iJkL = det(Fa) Fa^-1_JK T_iKkL.
+            dealii::Tensor<4, dim> T;
+            for (unsigned int a = 0; a < n_independent; ++a)
+              {
+                const AD1 &d_a      = psi.dx(a);
+                S[a / dim][a % dim] = d_a.val();
+                for (unsigned int k = 0; k < dim; ++k)
+                  for (unsigned int L = 0; L < dim; ++L)
+                    {
+                      double t = 0;
+                      for (unsigned int M = 0; M < dim; ++M)
+                        t += d_a.dx(k * dim + M) * Fa_inverse[L][M];
+                      T[a / dim][a % dim][k][L] = t;
+                    }
+              }
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int J = 0; J < dim; ++J)
+                for (unsigned int k = 0; k < dim; ++k)
+                  for (unsigned int L = 0; L < dim; ++L)
+                    {
+                      double t = 0;
+                      for (unsigned int K = 0; K < dim; ++K)
+                        t += Fa_inverse[J][K] * T[i][K][k][L];
+                      response.A[i][J][k][L] = det_Fa * t;
+                    }
+            response.energy = det_Fa * psi.val().val();
+          }
+        response.P = det_Fa * (S * dealii::transpose(Fa_inverse));
       }
     };
   } // namespace MaterialModel

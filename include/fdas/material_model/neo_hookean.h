@@ -33,7 +33,9 @@ namespace fdas
       distortional_energy(const dealii::Tensor<2, dim, Number> &Fe,
                           const dealii::types::material_id      id) const
       {
-        const Number G     = shear(id);
+        // The modulus stays a double: an AD-typed constant would cost full
+        // AD x AD products.
+        const double G     = shear(id);
         const Number ln_Je = std::log(dealii::determinant(Fe));
         const Number trC   = dealii::scalar_product(Fe, Fe);
         return 0.5 * G * (trC - double(dim)) - G * ln_Je;
