@@ -642,11 +642,6 @@ namespace
     const SeedAD<dim>     seed;
     const ClosedForm<dim> hand;
     const NoMaterial<dim> none;
-    constexpr int         nn = dim * dim;
-    using S1                 = Sacado::Fad::SFad<double, nn>;
-    using E1                 = Sacado::Fad::Exp::SFad<double, nn>;
-    const FeAD<dim, S1, Sacado::Fad::SFad<S1, nn>>       fe_ad;
-    const FeAD<dim, S1, Sacado::Fad::SFad<S1, nn>, true> fe_elr;
 
     // ---- verification: same matrix and residual
     TrilinosWrappers::SparseMatrix A_ad, A_seed;
@@ -670,20 +665,9 @@ namespace
       dv -= problem.residual;
       dr = dv.l2_norm() / problem.residual.l2_norm();
     };
-    double dA, dr, dA_s, dr_s, dA_f, dr_f, dA_e, dr_e;
+    double dA, dr, dA_s, dr_s;
     rel(A_ad, r_ad, dA, dr);
     rel(A_seed, r_seed, dA_s, dr_s);
-    TrilinosWrappers::SparseMatrix A_f, A_e;
-    TrilinosWrappers::MPI::Vector  r_f, r_e;
-    problem.assemble(fe_ad, true);
-    A_f.copy_from(problem.matrix);
-    r_f = problem.residual;
-    problem.assemble(fe_elr, true);
-    A_e.copy_from(problem.matrix);
-    r_e = problem.residual;
-    problem.assemble(hand, true);
-    rel(A_f, r_f, dA_f, dr_f);
-    rel(A_e, r_e, dA_e, dr_e);
 
     std::printf("\n=== %dD mesh %s: %u cells, %u dofs, %u quadrature points (%u + %u)\n", dim,
                 mesh.c_str(), problem.triangulation.n_active_cells(),
@@ -696,33 +680,27 @@ namespace
                 dA, dr, std::abs(e_ad - e_hand) / std::abs(e_hand));
     std::printf("check: seed AD   vs closed form: |dA|_F/|A|_F = %.3e  |dr|/|r| = %.3e\n",
                 dA_s, dr_s);
-    std::printf("check: Fe-AD     vs closed form: |dA|_F/|A|_F = %.3e  |dr|/|r| = %.3e\n", dA_f,
-                dr_f);
-    std::printf("check: Fe-AD dbl vs closed form: |dA|_F/|A|_F = %.3e  |dr|/|r| = %.3e\n", dA_e,
-                dr_e);
 
     // ---- assembly timings, interleaved rounds, best of n_rep
     double t_ad = 1e30, t_seed = 1e30, t_hand = 1e30, t_none = 1e30, t_ad_r = 1e30,
-           t_hand_r = 1e30, t_fe = 1e30, t_elr = 1e30;
-    for (unsigned r = 0; r < n_rep; ++r)
+           t_hand_r = 1e30;
+    // enough rounds that each variant runs for about a second in total
+    const double   t_probe = problem.assemble(hand, true);
+    const unsigned rounds  = std::max<unsigned>(n_rep, std::min(200., 0.25 / t_probe));
+    for (unsigned r = 0; r < rounds; ++r)
       {
         t_ad     = std::min(t_ad, problem.assemble(plugin, true));
         t_seed   = std::min(t_seed, problem.assemble(seed, true));
         t_hand   = std::min(t_hand, problem.assemble(hand, true));
         t_none   = std::min(t_none, problem.assemble(none, true));
-        t_fe     = std::min(t_fe, problem.assemble(fe_ad, true));
-        t_elr    = std::min(t_elr, problem.assemble(fe_elr, true));
         t_ad_r   = std::min(t_ad_r, problem.assemble(plugin, false));
         t_hand_r = std::min(t_hand_r, problem.assemble(hand, false));
       }
     std::printf("assembly residual+tangent, best of %u [s]: plugin AD %.4f  seed AD %.4f  "
                 "closed form %.4f  loops only (no material) %.4f\n",
-                n_rep, t_ad, t_seed, t_hand, t_none);
-    std::printf("assembly residual+tangent, best of %u [s]: Fe-AD %.4f (ratio %.3f)  Fe-AD "
-                "double-moduli %.4f (ratio %.3f)\n",
-                n_rep, t_fe, t_fe / t_hand, t_elr, t_elr / t_hand);
+                rounds, t_ad, t_seed, t_hand, t_none);
     std::printf("assembly residual only,    best of %u [s]: plugin AD %.4f  closed form %.4f\n",
-                n_rep, t_ad_r, t_hand_r);
+                rounds, t_ad_r, t_hand_r);
     std::printf("ratio AD/hand (residual+tangent): plugin %.3f  seed %.3f   (residual only: "
                 "plugin %.3f)\n",
                 t_ad / t_hand, t_seed / t_hand, t_ad_r / t_hand_r);
@@ -736,7 +714,7 @@ namespace
     volatile double   sink  = 0;
     auto              time_points = [&](auto &mat, const bool tangent) {
       double best = 1e30;
-      for (unsigned r = 0; r < n_rep; ++r)
+      for (unsigned r = 0; r < std::max(n_rep, 5u); ++r)
         {
           Response<dim> resp;
           double        acc = 0;
@@ -757,13 +735,6 @@ namespace
     const double m_ad_r   = time_points(plugin, false);
     const double m_seed_r = time_points(seed, false);
     const double m_hand_r = time_points(hand, false);
-    const double m_fe_t   = time_points(fe_ad, true);
-    const double m_elr_t  = time_points(fe_elr, true);
-    const double m_fe_r   = time_points(fe_ad, false);
-    const double m_elr_r  = time_points(fe_elr, false);
-    std::printf("material per point [ns]: Fe-AD tangent %.1f residual %.1f | Fe-AD double-moduli "
-                "tangent %.1f residual %.1f\n",
-                m_fe_t, m_fe_r, m_elr_t, m_elr_r);
     std::printf("material per point [ns]: tangent: plugin AD %.1f  seed AD %.1f  closed form "
                 "%.1f | residual only: plugin AD %.1f  seed AD %.1f  closed form %.1f\n",
                 m_ad_t, m_seed_t, m_hand_t, m_ad_r, m_seed_r, m_hand_r);
