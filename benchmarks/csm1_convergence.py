@@ -5,6 +5,7 @@ against wall time over a sequence of meshes. Writes doc/csm1_convergence.md/.png
 Usage: /usr/bin/python3 benchmarks/csm1_convergence.py [--levels 35x2,70x4,...] [--repeat N]
 Run from anywhere; needs ./build/fdas (make fdas)."""
 import argparse
+import json
 import math
 import os
 import re
@@ -24,9 +25,18 @@ def main():
     ap.add_argument("--repeat", type=int, default=3, help="best-of-N wall time")
     ap.add_argument("--prm", default=os.path.join(ROOT, "prm", "benchmarks", "csm1.prm"))
     ap.add_argument("--name", default="csm1")
+    ap.add_argument("--render-only", action="store_true",
+                    help="rewrite the doc from the last run's saved results")
     ap.add_argument("--clamp-check-levels", default="140x8,280x16,560x32",
                     help="levels also run with the clamped end at x = 0.25 (empty: skip)")
     args = ap.parse_args()
+    saved = os.path.join(ROOT, "build", "bench-scratch", args.name + "_convergence.json")
+    if args.render_only:
+        with open(saved) as f:
+            d = json.load(f)
+        args.repeat = d["repeat"]
+        write_doc(d["rows"], d["short"], args)
+        return
     base = open(args.prm).read()
     rows = run_levels(base, args.levels, args.repeat, args.name)
     short = []
@@ -36,6 +46,8 @@ def main():
         # boundary, the arc, lies between the two straight ends.
         sb = set_entry(set_entry(base, "Origin", "0.25, 0.19"), "Length", "0.35")
         short = run_levels(sb, args.clamp_check_levels, 1, args.name + "_x025")
+    with open(saved, "w") as f:
+        json.dump(dict(rows=rows, short=short, repeat=args.repeat), f)
     write_doc(rows, short, args)
 
 
@@ -123,32 +135,45 @@ def write_doc(rows, short, args):
     L.append("")
     L.append("Order = log2(e_{h}/e_{h/2}) of the relative error against the published "
              "reference between successive levels (h halves in both directions).\n")
-    if rich:
-        L.append("Self-convergence (differences of computed values, independent of the "
-                 "reference) on the three finest levels and Richardson extrapolation:\n")
-        L.append("| quantity | observed order p | extrapolated value | its rel. deviation "
-                 "from the reference |")
-        L.append("|---|---|---|---|")
-        for key, lab, ref in (("ux", "u_x(A)", ref_x), ("uy", "u_y(A)", ref_y)):
-            v, p = rich[key]
-            L.append("| %s | %.2f | %.6e | %.3e |" % (lab, p, v, (v - ref) / abs(ref)))
-        L.append("")
+    L.append("Change of the computed value from the previous level, |v_h - v_2h| / |v_h| "
+             "(self-convergence, independent of the reference):\n")
+    L.append("| cells (nx x ny) | change u_x(A) | change u_y(A) |")
+    L.append("|---|---|---|")
+    for i in range(1, len(rows)):
+        L.append("| %d (%s) | %.2e | %.2e |" % (
+            rows[i]["cells"], rows[i]["level"],
+            abs(rows[i]["ux"][0] - rows[i - 1]["ux"][0]) / abs(rows[i]["ux"][0]),
+            abs(rows[i]["uy"][0] - rows[i - 1]["uy"][0]) / abs(rows[i]["uy"][0])))
+    L.append("")
     if short:
         L.append("Clamp check: the same bar clamped straight at x = 0.25 (length 0.35) instead "
                  "of x = 0.24899 (length 0.35101). The benchmark's clamped boundary is the "
                  "cylinder arc, which runs from x = 0.24899 (y = 0.19, 0.21) to x = 0.25 "
                  "(y = 0.2), i.e. between these two straight ends:\n")
-        L.append("| cells (nx x ny) | clamp at x | u_x(A) | rel. err u_x | u_y(A) | rel. err u_y |")
+        L.append("| cells (nx x ny) | clamp at x | u_x(A) | (u_x - ref)/ref | u_y(A) | "
+                 "(u_y - ref)/ref |")
         L.append("|---|---|---|---|---|---|")
         by = {r["level"]: r for r in rows}
         for r in short:
             if r["level"] in by:
                 b = by[r["level"]]
-                L.append("| %d (%s) | 0.24899 | %.6e | %.3e | %.6e | %.3e |" %
-                         (b["cells"], b["level"], b["ux"][0], b["ux"][2], b["uy"][0], b["uy"][2]))
-            L.append("| %d (%s) | 0.25 | %.6e | %.3e | %.6e | %.3e |" %
-                     (r["cells"], r["level"], r["ux"][0], r["ux"][2], r["uy"][0], r["uy"][2]))
+                L.append("| %d (%s) | 0.24899 | %.6e | %+.3e | %.6e | %+.3e |" %
+                         (b["cells"], b["level"], b["ux"][0], (b["ux"][0] - ref_x) / ref_x,
+                          b["uy"][0], (b["uy"][0] - ref_y) / ref_y))
+            L.append("| %d (%s) | 0.25 | %.6e | %+.3e | %.6e | %+.3e |" %
+                     (r["cells"], r["level"], r["ux"][0], (r["ux"][0] - ref_x) / ref_x,
+                      r["uy"][0], (r["uy"][0] - ref_y) / ref_y))
         L.append("")
+        r = short[-1]
+        if r["level"] in by:
+            b = by[r["level"]]
+            for key, lab, ref in (("ux", "u_x(A)", ref_x), ("uy", "u_y(A)", ref_y)):
+                th = (b[key][0] - ref) / (b[key][0] - r[key][0])
+                L.append("- %s: the reference lies at the fraction %.2f of the way from the "
+                         "x = 0.24899 result to the x = 0.25 result (%s), i.e. it matches a "
+                         "straight clamp at x = %.5f." % (lab, th, r["level"],
+                                                           0.24899 + th * 0.00101))
+            L.append("")
     L.append("![CSM1 error vs wall time](csm1_convergence.png)\n")
     L.append(DISCUSSION)
     with open(os.path.join(doc, "csm1_convergence.md"), "w") as f:
