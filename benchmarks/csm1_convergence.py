@@ -107,6 +107,11 @@ def write_doc(rows, short, args):
         for r in rows:
             ax.annotate(r["level"], (r["wall"], abs(r[key][2])), fontsize=7,
                         xytext=(3, 3), textcoords="offset points")
+    for key, lab, mk in (("ux", "u_x(A), clamp at x = 0.25", "o--"),
+                         ("uy", "u_y(A), clamp at x = 0.25", "s--")):
+        if short:
+            ax.loglog([r["wall"] for r in short], [abs(r[key][2]) for r in short], mk,
+                      label=lab, alpha=0.6, mfc="none")
     ax.set_xlabel("wall time [s] (best of %d, 1 rank)" % args.repeat)
     ax.set_ylabel("relative error vs Turek-Hron reference")
     ax.set_title("CSM1: error against run time")
