@@ -6,3 +6,7 @@ foreach(_src ${_bench_sources})
   deal_ii_setup_target(${_name})
   target_link_libraries(${_name} fdas_lib)
 endforeach()
+# assembly_cost_native: the same driver with vectorization for this CPU.
+if(TARGET assembly_cost_native)
+  target_compile_options(assembly_cost_native PRIVATE -O3 -march=native)
+endif()

@@ -735,6 +735,20 @@ namespace
     const double m_ad_r   = time_points(plugin, false);
     const double m_seed_r = time_points(seed, false);
     const double m_hand_r = time_points(hand, false);
+#ifdef FDAS_BENCH_COPY_OF_LIBRARY_AD
+    {
+      // benchmark-local copy of the current ad_material.h algorithm (Fe independent,
+      // double moduli), compiled with this translation unit's flags
+      using S1 = Sacado::Fad::SFad<double, dim * dim>;
+      const FeAD<dim, S1, Sacado::Fad::SFad<S1, dim * dim>, true> copy;
+      double                                                      t_copy = 1e30;
+      for (unsigned r = 0; r < rounds; ++r)
+        t_copy = std::min(t_copy, problem.assemble(copy, true));
+      std::printf("local copy of library AD, this TU's flags: assembly %.4f s, ratio to closed "
+                  "form %.3f; per point tangent %.1f ns\n",
+                  t_copy, t_copy / t_hand, time_points(copy, true));
+    }
+#endif
     std::printf("material per point [ns]: tangent: plugin AD %.1f  seed AD %.1f  closed form "
                 "%.1f | residual only: plugin AD %.1f  seed AD %.1f  closed form %.1f\n",
                 m_ad_t, m_seed_t, m_hand_t, m_ad_r, m_seed_r, m_hand_r);
