@@ -42,7 +42,8 @@ L = ["# Assembly cost: automatic differentiation against a hand-written tangent\
      "ad_material.h: derivatives with respect to Fe, chain rule to F by hand); **seed AD** = "
      "verbatim copy of the seed's ADMaterial (independent variables F, Fe = F Fa^-1 formed in "
      "AD numbers); **hand** = closed form P = det(Fa)[G (Fe - Fe^-T) + lambda_0 ln(Je) Fe^-T] "
-     "Fa^-T and its tangent; **loops only** = the same assembly with a material that does "
+     "Fa^-T and its tangent (coded in the equivalent form det(Fa)[G F Ca^-1 + (lambda_0 ln Je - G) "
+     "F^-T] with Ca^-1 = Fa^-1 Fa^-T, since Fe^-T Fa^-T = F^-T); **loops only** = the same assembly with a material that does "
      "nothing (cost of everything except the material).\n",
      "| dim | mesh | cells | dofs | plugin AD [s] | seed AD [s] | hand [s] | loops only [s] | "
      "**AD/hand** | seed AD/hand | residual only: AD [s] | hand [s] |",
