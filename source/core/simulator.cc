@@ -162,7 +162,7 @@ namespace fdas
       p->execute(*this, statistics);
     statistics.end_row();
     if (is_root())
-      statistics.write(output_dir + "/statistics.txt");
+      statistics.append(output_dir + "/statistics.txt");
   }
 
   template <int dim>

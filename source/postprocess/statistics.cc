@@ -51,6 +51,28 @@ namespace fdas
     }
 
     void
+    Statistics::append(const std::string &filename)
+    {
+      if (rows_written == 0 || columns_written != names.size())
+        write(filename);
+      else
+        {
+          std::ofstream out(filename, std::ios::app);
+          out << std::setprecision(10);
+          for (std::size_t r = rows_written; r < rows.size(); ++r)
+            {
+              for (std::size_t c = 0; c < names.size(); ++c)
+                out << (c ? " " : "")
+                    << (c < rows[r].size() ? rows[r][c] :
+                                             std::numeric_limits<double>::quiet_NaN());
+              out << '\n';
+            }
+        }
+      rows_written    = rows.size();
+      columns_written = names.size();
+    }
+
+    void
     Statistics::write(const std::string &filename) const
     {
       std::ofstream out(filename);

@@ -8,6 +8,7 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
@@ -137,7 +138,8 @@ namespace fdas
         prm.declare_entry("Linear solver",
                           "direct",
                           Patterns::Selection("direct|cg-amg"),
-                          "direct: Trilinos Amesos (KLU); cg-amg: conjugate "
+                          "direct: UMFPACK on one rank, Trilinos Amesos (KLU) on "
+                          "several; cg-amg: conjugate "
                           "gradients with Trilinos ML algebraic multigrid (for "
                           "large meshes; needs a positive definite tangent).");
         prm.leave_subsection();
@@ -321,6 +323,11 @@ namespace fdas
                                                  mpi_communicator,
                                                  locally_relevant);
       tangent.reinit(locally_owned, locally_owned, dsp, mpi_communicator);
+      if (Utilities::MPI::n_mpi_processes(mpi_communicator) == 1)
+        {
+          serial_pattern.copy_from(dsp);
+          serial_matrix.reinit(serial_pattern);
+        }
       mass.reinit(locally_owned, locally_owned, dsp, mpi_communicator);
 
       for (auto *v : {&u,
@@ -605,11 +612,26 @@ namespace fdas
                                  const TrilinosWrappers::MPI::Vector &rhs)
     {
       Timer timer;
-      if (linear_solver == "direct")
+      if (linear_solver == "direct" && serial_matrix.m() > 0)
+        {
+          // One rank: UMFPACK on a copy is several times faster than Amesos
+          // (KLU or MUMPS) for these FE matrices, most of all in 3D.
+          serial_matrix.copy_from(tangent);
+          SparseDirectUMFPACK umfpack;
+          umfpack.factorize(serial_matrix);
+          Vector<double> b(rhs.size());
+          for (const auto i : locally_owned)
+            b[i] = rhs[i];
+          umfpack.solve(b);
+          for (const auto i : locally_owned)
+            du[i] = b[i];
+          du.compress(VectorOperation::insert);
+        }
+      else if (linear_solver == "direct")
         {
           SolverControl                  control(1, 0);
           TrilinosWrappers::SolverDirect solver(
-            control, TrilinosWrappers::SolverDirect::AdditionalData(false, std::getenv("FDAS_AMESOS") ? std::getenv("FDAS_AMESOS") : "Amesos_Klu"));
+            control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
           solver.solve(tangent, du, rhs);
         }
       else

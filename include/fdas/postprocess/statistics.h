@@ -52,11 +52,19 @@ namespace fdas
       void
       write(const std::string &filename) const;
 
+      /// Appends the rows not yet written to @p filename (the whole table the
+      /// first time, or again if a new column appeared), so that writing after
+      /// every step costs O(1) per row instead of O(rows).
+      void
+      append(const std::string &filename);
+
     private:
       std::vector<std::string>           names;
       std::map<std::string, std::size_t> index;
       std::vector<std::vector<double>>   rows;
       std::vector<double>                current;
+      std::size_t                        rows_written    = 0;
+      std::size_t                        columns_written = 0;
     };
   } // namespace Postprocess
 } // namespace fdas

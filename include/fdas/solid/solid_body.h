@@ -10,6 +10,8 @@
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -213,6 +215,9 @@ namespace fdas
       dealii::IndexSet                                  locally_owned, locally_relevant;
       dealii::AffineConstraints<double>                 constraints;
       dealii::TrilinosWrappers::SparseMatrix            tangent, mass;
+      // Serial copy of the tangent for UMFPACK (one rank only).
+      dealii::SparsityPattern                           serial_pattern;
+      dealii::SparseMatrix<double>                      serial_matrix;
       dealii::TrilinosWrappers::MPI::Vector u, u_old, u_older, velocity,
         acceleration, body_force, residual_vector, newton_update, u_predicted;
       std::vector<Actuation::ActiveStrainValue<dim>> fa_gauss, fa_center;
