@@ -138,7 +138,7 @@ namespace fdas
         prm.declare_entry("Linear solver",
                           "direct",
                           Patterns::Selection("direct|cg-amg"),
-                          "direct: UMFPACK on one rank, Trilinos Amesos (KLU) on "
+                          "direct: UMFPACK on one rank, Trilinos Amesos (MUMPS) on "
                           "several; cg-amg: conjugate "
                           "gradients with Trilinos ML algebraic multigrid (for "
                           "large meshes; needs a positive definite tangent).");
@@ -325,6 +325,7 @@ namespace fdas
       tangent.reinit(locally_owned, locally_owned, dsp, mpi_communicator);
       if (Utilities::MPI::n_mpi_processes(mpi_communicator) == 1)
         {
+          use_umfpack = true;
           serial_pattern.copy_from(dsp);
           serial_matrix.reinit(serial_pattern);
         }
@@ -612,7 +613,7 @@ namespace fdas
                                  const TrilinosWrappers::MPI::Vector &rhs)
     {
       Timer timer;
-      if (linear_solver == "direct" && serial_matrix.m() > 0)
+      if (linear_solver == "direct" && use_umfpack)
         {
           // One rank: UMFPACK on a copy is several times faster than Amesos
           // (KLU or MUMPS) for these FE matrices, most of all in 3D.
@@ -631,7 +632,7 @@ namespace fdas
         {
           SolverControl                  control(1, 0);
           TrilinosWrappers::SolverDirect solver(
-            control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+            control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Mumps"));
           solver.solve(tangent, du, rhs);
         }
       else

@@ -218,6 +218,7 @@ namespace fdas
       // Serial copy of the tangent for UMFPACK (one rank only).
       dealii::SparsityPattern                           serial_pattern;
       dealii::SparseMatrix<double>                      serial_matrix;
+      bool                                              use_umfpack = false;
       dealii::TrilinosWrappers::MPI::Vector u, u_old, u_older, velocity,
         acceleration, body_force, residual_vector, newton_update, u_predicted;
       std::vector<Actuation::ActiveStrainValue<dim>> fa_gauss, fa_center;
