@@ -114,6 +114,12 @@ main(int argc, char **argv)
                        "Venant-Kirchhoff\n  subsection St Venant-Kirchhoff\n   set Poisson "
                        "ratio = 0.5\n  end\n end\nend\n",
                      "Poisson ratio");
+  expect_input_error("material id without parameters",
+                     base_2d + box_2d +
+                       "subsection Solid\n set Material id function = if(x < 0.5, 0, 2)\n"
+                       " subsection Material model\n  subsection neo-Hookean\n   set Shear "
+                       "modulus = 100, 200\n  end\n end\nend\n",
+                     "Shear modulus");
   expect_input_error("reserved output directory name",
                      "set Dimension = 2\nsubsection Output\n set Directory = output\nend\n" +
                        box_2d,

@@ -65,6 +65,15 @@ namespace fdas
                           Patterns::List(Patterns::Integer(0, 255), 0),
                           "Boundary ids whose displacement is held at zero "
                           "(see the geometry's boundary ids).");
+        prm.declare_entry("Material id function",
+                          "",
+                          Patterns::Anything(),
+                          "If not empty: an expression in x, y, z (reference "
+                          "coordinates of each cell's centre) whose value, rounded, "
+                          "becomes the cell's material id, e.g. 'if(x < 0.1, 1, 0)' "
+                          "for a passive head of different stiffness. Material "
+                          "parameters given as lists are indexed by this id. Empty: "
+                          "the geometry's ids (0, or the mesh file's).");
         prm.declare_entry("Prescribed boundary ids",
                           "",
                           Patterns::List(Patterns::Integer(0, 255), 0),
@@ -167,6 +176,22 @@ namespace fdas
                Utilities::split_string_list(prm.get("Clamped boundary ids"))))
           clamped_ids.insert(static_cast<types::boundary_id>(id));
         pin_rigid_modes = prm.get_bool("Pin rigid body modes");
+        if (!prm.get("Material id function").empty())
+          {
+            material_id_function = std::make_unique<FunctionParser<dim>>(1);
+            try
+              {
+                material_id_function->initialize(FunctionParser<dim>::default_variable_names(),
+                                                 prm.get("Material id function"),
+                                                 std::map<std::string, double>());
+              }
+            catch (...)
+              {
+                throw InputError("Solid/Material id function",
+                                 "cannot parse '" + prm.get("Material id function") +
+                                   "'; use an expression in x, y, z");
+              }
+          }
         for (const int id : Utilities::string_to_int(
                Utilities::split_string_list(prm.get("Prescribed boundary ids"))))
           {
@@ -277,6 +302,16 @@ namespace fdas
       {
         Triangulation<dim> coarse;
         geometry->create_coarse_mesh(coarse);
+        if (material_id_function)
+          for (const auto &cell : coarse.active_cell_iterators())
+            {
+              const double id = std::round(material_id_function->value(cell->center()));
+              if (id < 0 || id > 255)
+                throw InputError("Solid/Material id function",
+                                 "gives " + short_string(id) +
+                                   " at a cell centre; material ids are 0 ... 255");
+              cell->set_material_id(static_cast<types::material_id>(id));
+            }
         triangulation.copy_triangulation(coarse);
       }
 

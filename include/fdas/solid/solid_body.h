@@ -197,6 +197,7 @@ namespace fdas
       double                                         density_ratio = 1;
       std::set<dealii::types::boundary_id>           clamped_ids, prescribed_ids;
       std::unique_ptr<dealii::FunctionParser<dim>>   prescribed_displacement;
+      std::unique_ptr<dealii::FunctionParser<dim>>   material_id_function;
       bool                                           pin_rigid_modes = false;
       TimeIntegrator                                 integrator = TimeIntegrator::implicit;
       double       newton_rel_tol = 1e-10, newton_abs_tol = 1e-12;
