@@ -494,6 +494,24 @@ namespace fdas
     void
     SolidBody<dim>::update_active_strain(const double t)
     {
+      if (blend_actuation)
+        {
+          const double theta = (t - outer_t0) / (outer_t1 - outer_t0);
+          auto blend = [theta](const Actuation::ActiveStrainValue<dim> &a,
+                               const Actuation::ActiveStrainValue<dim> &b) {
+            Actuation::ActiveStrainValue<dim> v;
+            v.Fa         = (1 - theta) * a.Fa + theta * b.Fa;
+            v.Fa_inverse = invert(v.Fa);
+            v.det_Fa     = determinant(v.Fa);
+            v.stretch    = (1 - theta) * a.stretch + theta * b.stretch;
+            return v;
+          };
+          for (std::size_t i = 0; i < fa_gauss.size(); ++i)
+            fa_gauss[i] = blend(fa_gauss_t0[i], fa_gauss_t1[i]);
+          for (std::size_t i = 0; i < fa_center.size(); ++i)
+            fa_center[i] = blend(fa_center_t0[i], fa_center_t1[i]);
+          return;
+        }
       const QGauss<dim> quadrature(2);
       const QGauss<dim> center(1);
       FEValues<dim>     fe_values(mapping, fe, quadrature, update_quadrature_points);
@@ -786,7 +804,11 @@ namespace fdas
     SolidBody<dim>::advance(const unsigned int step, const double t_new, const double dt)
     {
       substeps_last_step = 0;
+      outer_t0           = t_new - dt;
+      outer_t1           = t_new;
+      blend_actuation    = false;
       advance_with_halving(step, t_new, dt, 0);
+      blend_actuation = false;
     }
 
     template <int dim>
@@ -818,6 +840,19 @@ namespace fdas
                                      std::to_string(max_step_halvings) +
                                      " halvings of the time step (to " + sci(dt) +
                                      "): " + e.description());
+            }
+          if (!blend_actuation)
+            {
+              // Sub-steps follow the actuation linearly from its value at the
+              // start of the step to its value at the end: a step-like
+              // actuation (the paper's Eq. 18) is then applied gradually.
+              update_active_strain(outer_t0);
+              fa_gauss_t0  = fa_gauss;
+              fa_center_t0 = fa_center;
+              update_active_strain(outer_t1);
+              fa_gauss_t1     = fa_gauss;
+              fa_center_t1    = fa_center;
+              blend_actuation = true;
             }
           u_old        = saved_u;
           u            = saved_u;

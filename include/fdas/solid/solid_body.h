@@ -223,6 +223,11 @@ namespace fdas
       dealii::TrilinosWrappers::MPI::Vector u, u_old, u_older, velocity,
         acceleration, body_force, residual_vector, newton_update, u_predicted;
       std::vector<Actuation::ActiveStrainValue<dim>> fa_gauss, fa_center;
+      // Actuation at both ends of a step that had to be sub-divided.
+      std::vector<Actuation::ActiveStrainValue<dim>> fa_gauss_t0, fa_center_t0,
+        fa_gauss_t1, fa_center_t1;
+      bool   blend_actuation = false;
+      double outer_t0 = 0, outer_t1 = 0;
       double   inertia_coefficient = 0;
       unsigned int newton_iterations = 0;
       double       current_dt        = 0;
