@@ -9,8 +9,8 @@ import subprocess
 import tempfile
 import time
 
-BEAM = """
-set Dimension = 2
+TEMPLATE = """
+set Dimension = {dim}
 set End time  = {end}
 set Time step = {dt}
 subsection Output
@@ -23,52 +23,7 @@ subsection Solid
   subsection Geometry
     set Model name = box
     subsection box
-      set Origin = 0, 0
-      set Length = 1
-      set Thickness = {h}
-      set Cells along length = {nx}
-      set Cells across thickness = {ny}
-    end
-  end
-  subsection Material model
-    set Model name = neo-Hookean
-    subsection neo-Hookean
-      set Shear modulus = {G}
-      set Volumetric penalty = {lam}
-    end
-  end
-  subsection Actuation
-    set Stretch field = alternating surfaces
-    subsection Stretch fields
-      subsection alternating surfaces
-        set Profile = {profile}
-        set Amplitude = {alpha}
-        set Period = 2
-        set Passive head fraction = 0.1
-        set Active length = 0.4
-      end
-    end
-  end
-end
-subsection Postprocess
-  set List of postprocessors = solid statistics
-end
-"""
-
-PLATE = """
-set Dimension = 3
-set End time  = {end}
-set Time step = {dt}
-subsection Output
-  set Directory = {out}
-  set Terminal interval = 100000
-end
-subsection Solid
-  set Time integrator = {integrator}
-  subsection Geometry
-    set Model name = box
-    subsection box
-      set Origin = 0, 0, 0
+      set Origin = {origin}
       set Length = 1
       set Thickness = {h}
       set Width = 0.25
@@ -101,6 +56,10 @@ subsection Postprocess
   set List of postprocessors = solid statistics
 end
 """
+
+# A 2D beam and a 3D plate (width 0.25 along z) share the template.
+BEAM = dict(dim=2, origin="0, 0")
+PLATE = dict(dim=3, origin="0, 0, 0")
 
 BASE = dict(end=1.0, dt=0.01, integrator="implicit", h=0.03, nx=80, ny=4, nz=5,
             G=1000, lam=1e4, profile="sinusoidal", alpha=0.15)
@@ -142,7 +101,7 @@ def run_case(fdas, template, params, workdir, index):
     out = os.path.join(workdir, "case%02d" % index)
     prm = os.path.join(workdir, "case%02d.prm" % index)
     with open(prm, "w") as f:
-        f.write(template.format(out=out, **params))
+        f.write(TEMPLATE.format(out=out, **template, **params))
     start = time.time()
     proc = subprocess.run([fdas, prm], capture_output=True, text=True)
     wall = time.time() - start
@@ -227,6 +186,29 @@ STABILITY_FOOTER = """
   not finite or exceeds `Maximum energy`.
 A run therefore either completes with converged steps or stops with a
 diagnosis; none continues on NaN.
+
+## Reading the table
+- Stiffness and penalty (rows 2-6): G up to 1e5 and lambda_0 up to 1e6 run
+  stably at the base time step; Newton needs 3-5 iterations per step (up to 16
+  at lambda_0 = 1e6, where the volumetric term dominates the tangent).
+- Strong contraction (rows 7-10): a step-like (Eq. 18) contraction of up to
+  alpha = 0.8 completes. At alpha = 0.8 the switch from the top to the bottom
+  surface at t = T/2 cannot be taken in one Newton solve; the step is then
+  split into four sub-steps that follow the actuation linearly across it
+  (`Solid/Solver/Maximum step halvings`, statistics column `substeps`), and
+  min det F = 0.34 shows how strongly the surface layer is compressed.
+- Row 11 (G = 1e5, lambda_0 = 1e6, alpha = 0.8 step) stops at the first step
+  with the diagnosis above. Following its advice works: the same case with
+  dt = 0.001 completes (checked by hand, 0.2 time units, 5.2 Newton
+  iterations per step); refining the mesh to 160 x 8 at dt = 0.01 does not.
+- Thin plate, h = 0.01 (rows 12-13): one and three Q1 elements across the
+  thickness both complete; three cost 6x (UMFPACK on 5412 dofs).
+- Time steps (rows 14-20): the paper's implicit scheme is robust from
+  dt = 0.1 to 0.001 (Newton iterations grow from 2.6 to 11.9 per step).
+  Newmark (no numerical dissipation) at dt = 0.1 stops at t = 1.61 with a
+  failed line search: the step is too coarse for the bending dynamics of this
+  free beam; at dt = 0.01 it completes. A step-like alpha = 0.8 actuation at
+  dt = 0.1 (row 20) stops at the first step; dt = 0.01 (row 9) completes.
 """
 
 if __name__ == "__main__":
