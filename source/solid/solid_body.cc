@@ -116,8 +116,10 @@ namespace fdas
                           "times); also rejects steps that invert an element.");
         prm.declare_entry("Linear solver",
                           "direct",
-                          Patterns::Selection("direct|cg-amg"),
-                          "direct: Trilinos Amesos (KLU); cg-amg: conjugate "
+                          Patterns::Selection("direct|direct-mumps|cg-amg"),
+                          "direct: Trilinos Amesos (KLU); direct-mumps: Trilinos "
+                          "Amesos with MUMPS (nested-dissection ordering, much "
+                          "faster than KLU on 3D meshes); cg-amg: conjugate "
                           "gradients with Trilinos ML algebraic multigrid (for "
                           "large meshes; needs a positive definite tangent).");
         prm.leave_subsection();
@@ -533,11 +535,13 @@ namespace fdas
                                  const TrilinosWrappers::MPI::Vector &rhs)
     {
       Timer timer;
-      if (linear_solver == "direct")
+      if (linear_solver == "direct" || linear_solver == "direct-mumps")
         {
           SolverControl                  control(1, 0);
           TrilinosWrappers::SolverDirect solver(
-            control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+            control,
+            TrilinosWrappers::SolverDirect::AdditionalData(
+              false, linear_solver == "direct" ? "Amesos_Klu" : "Amesos_Mumps"));
           solver.solve(tangent, du, rhs);
         }
       else
