@@ -39,6 +39,7 @@ VIEWS = {
     "top": ((0, 1, 0), (0, 0, -1)),
     "bottom": ((0, -1, 0), (0, 0, 1)),
     "low": ((1.0, -0.45, 1.3), (0, 1, 0)),
+    "diagonal": ((1.0, 0.05, -1.0), (0, 1, 0)),  # along the x = -z diagonal
 }
 
 
@@ -105,10 +106,10 @@ def render_panel(pvtu, time, field, view, size, show_reference, value_range,
     surf = surface_of(grid)
     if field == "displacement":
         name = add_magnitude(surf, "displacement")
-        label = "|displacement|"
+        label = "|u|"
     else:
         name = field
-        label = field
+        label = {"strain_energy_density": "w"}.get(field, field)
     arr = surf.GetPointData().GetArray(name)
     if arr is None:
         raise SystemExit("render_final_shape: no field %s in %s" % (name, pvtu))
@@ -136,6 +137,9 @@ def render_panel(pvtu, time, field, view, size, show_reference, value_range,
     actor = vtk.vtkActor()
     actor.SetMapper(mapper)
     actor.GetProperty().SetInterpolationToFlat()
+    actor.GetProperty().SetAmbient(0.35)
+    actor.GetProperty().SetDiffuse(0.75)
+    actor.GetProperty().SetSpecular(0.1)
     renderer.AddActor(actor)
 
     if show_reference:
@@ -172,14 +176,16 @@ def render_panel(pvtu, time, field, view, size, show_reference, value_range,
     bar.SetNumberOfLabels(4)
     bar.SetWidth(0.09)
     bar.SetHeight(0.5)
-    bar.SetPosition(0.89, 0.25)
+    bar.SetPosition(0.86, 0.25)
     for tp in (bar.GetTitleTextProperty(), bar.GetLabelTextProperty()):
         tp.SetColor(0, 0, 0)
-        tp.SetFontSize(12)
+        tp.SetFontSize(16)
         tp.BoldOff()
         tp.ItalicOff()
         tp.ShadowOff()
     bar.SetLabelFormat("%-#6.3g")
+    bar.UnconstrainedFontSizeOn()
+    bar.SetTitleRatio(0.5)
     renderer.AddActor2D(bar)
 
     direction, up = VIEWS[view]
@@ -191,11 +197,6 @@ def render_panel(pvtu, time, field, view, size, show_reference, value_range,
     renderer.ResetCamera()
     cam.Zoom(1.15)
 
-    light = vtk.vtkLight()
-    light.SetLightTypeToCameraLight()
-    light.SetPosition(0.3, 0.6, 1)
-    light.SetIntensity(0.35)
-    renderer.AddLight(light)
 
     window = vtk.vtkRenderWindow()
     window.SetOffScreenRendering(1)
