@@ -142,7 +142,19 @@ def render_panel(pvtu, time, field, view, size, show_reference, value_range,
     actor.GetProperty().SetSpecular(0.1)
     renderer.AddActor(actor)
 
-    if show_reference:
+    if show_reference == "surface" and view not in ("front", "side", "diagonal"):
+        show_reference = True  # translucent surfaces only in profile views
+    if show_reference == "surface":
+        ref = reference_of(grid)
+        rm = vtk.vtkPolyDataMapper()
+        rm.SetInputData(ref)
+        rm.ScalarVisibilityOff()
+        ra = vtk.vtkActor()
+        ra.SetMapper(rm)
+        ra.GetProperty().SetColor(0.6, 0.6, 0.6)
+        ra.GetProperty().SetOpacity(0.3)
+        renderer.AddActor(ra)
+    elif show_reference:
         ref = reference_of(grid)
         edges = vtk.vtkFeatureEdges()
         edges.SetInputData(ref)
@@ -235,7 +247,11 @@ def main():
                         help="lo,hi colour range (default: per panel)")
     parser.add_argument("--size", default="700x560", help="panel size WxH")
     parser.add_argument("--no-reference", action="store_true",
-                        help="do not draw the reference configuration outline")
+                        help="do not draw the reference configuration")
+    parser.add_argument("--reference", default="outline",
+                        help="outline (default: its edges) or surface (a "
+                             "translucent grey surface) for the reference "
+                             "configuration")
     args = parser.parse_args()
 
     records = read_pvd(args.directory)
@@ -254,7 +270,10 @@ def main():
     for spec, view, label in zip(specs, views, labels):
         time, pvtu = pick(records, spec)
         panels.append(render_panel(pvtu, time, args.field, view, size,
-                                   not args.no_reference, value_range, label))
+                                   False if args.no_reference else
+                                   ("surface" if args.reference == "surface"
+                                    else True),
+                                   value_range, label))
 
     n = len(panels)
     fig, axes = plt.subplots(1, n, figsize=(size[0] / 100. * n, size[1] / 100. + 0.5),
