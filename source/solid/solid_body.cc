@@ -118,8 +118,8 @@ namespace fdas
                           "direct",
                           Patterns::Selection("direct|direct-mumps|cg-amg"),
                           "direct: Trilinos Amesos (KLU); direct-mumps: Trilinos "
-                          "Amesos with MUMPS (nested-dissection ordering, much "
-                          "faster than KLU on 3D meshes); cg-amg: conjugate "
+                          "Amesos with MUMPS (multifrontal, about 2x faster "
+                          "than KLU on 3D meshes); cg-amg: conjugate "
                           "gradients with Trilinos ML algebraic multigrid (for "
                           "large meshes; needs a positive definite tangent).");
         prm.leave_subsection();
