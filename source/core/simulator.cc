@@ -1,6 +1,8 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
+#include <deal.II/base/function_parser.h>
+
 #include <fdas/core/input_error.h>
 #include <fdas/core/simulator.h>
 
@@ -22,11 +24,21 @@ namespace fdas
                       Patterns::Integer(2, 3),
                       "Space dimension of the scene: 2 (plane strain) or 3.");
     prm.declare_entry("End time", "1", Patterns::Double(0), "Final time of the run.");
-    prm.declare_entry("Time step", "1e-3", Patterns::Double(0), "Fixed time step dt > 0.");
+    prm.declare_entry("Time step", "1e-3", Patterns::Double(0),
+                      "Time step dt > 0: the fixed step, or with 'Fluid/CFL number' > 0 the "
+                      "largest step (the fluid then chooses dt = min(Time step, CFL number * h / "
+                      "sum max|u|)). This is the only time step of a scene: 'Fluid/Time step' "
+                      "is set from it and must be left at its default or equal to it.");
     prm.declare_entry("Enable solid",
                       "true",
                       Patterns::Bool(),
                       "Build the elastic solid (subsection Solid).");
+    prm.declare_entry("Enable fluid",
+                      "false",
+                      Patterns::Bool(),
+                      "Build the fluid (subsection Fluid) and the rigid bodies in it "
+                      "(subsection Rigid bodies). The coupling of the fluid with the elastic "
+                      "solid is not implemented yet: a scene enables one of the two.");
 
     prm.enter_subsection("Physics");
     prm.declare_entry("Froude number",
@@ -62,6 +74,38 @@ namespace fdas
     prm.leave_subsection();
 
     Solid::SolidBody<dim>::declare_parameters(prm);
+
+    Fluid::NavierStokesSolver<dim>::declare_parameters(prm);
+    prm.enter_subsection("Fluid");
+    prm.declare_entry("Initial velocity",
+                      dim == 2 ? "0; 0" : "0; 0; 0",
+                      Patterns::Anything(),
+                      "Initial velocity u0(x, y, [z]) (dim expressions separated by ';', "
+                      "lab coordinates, pi known), sampled on the faces at t = 0.");
+    prm.declare_entry("Initial pressure",
+                      "0",
+                      Patterns::Anything(),
+                      "Pressure at t = -dt/2 (the incremental projection's start value), "
+                      "expression in x, y, [z].");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Coupling");
+    Coupling::KernelInterpolation<dim>::declare_parameters(prm);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Rigid bodies");
+    prm.declare_entry("Number of bodies",
+                      "0",
+                      Patterns::Integer(0, 4),
+                      "Rigid bodies with prescribed velocity in the fluid (direct forcing), "
+                      "described in subsections 'Body 1' ... 'Body 4'.");
+    for (unsigned int b = 1; b <= 4; ++b)
+      {
+        prm.enter_subsection("Body " + std::to_string(b));
+        Coupling::RigidBody<dim>::declare_parameters(prm);
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
 
     prm.enter_subsection("Postprocess");
     prm.declare_entry(
@@ -127,16 +171,107 @@ namespace fdas
                        "choose another name");
     pcout.set_condition(!quiet && Utilities::MPI::this_mpi_process(comm) == 0);
 
-    if (prm.get_bool("Enable solid"))
+    const bool want_solid = prm.get_bool("Enable solid");
+    const bool want_fluid = prm.get_bool("Enable fluid");
+    if (!want_solid && !want_fluid)
+      throw InputError("Enable fluid",
+                       "the scene enables neither the solid ('Enable solid = false') nor "
+                       "the fluid; set 'Enable solid = true' or 'Enable fluid = true'");
+    if (want_solid && want_fluid)
+      throw InputError("Enable solid",
+                       "'Enable solid = true' together with 'Enable fluid = true' needs the "
+                       "coupling of the elastic solid with the fluid, which is not implemented "
+                       "yet; set 'Enable solid = false' (fluid with rigid bodies) or "
+                       "'Enable fluid = false' (solid in vacuum)");
+    step_size = dt;
+
+    if (want_solid)
       {
         solid_body = std::make_unique<Solid::SolidBody<dim>>(comm, pcout);
         solid_body->parse_parameters(prm);
         solid_body->set_gravity(gravity);
       }
-    else
-      throw InputError("Enable solid",
-                       "a scene without a solid needs the fluid, which this "
-                       "version does not have yet; set 'Enable solid = true'");
+
+    prm.enter_subsection("Rigid bodies");
+    const unsigned int n_bodies = prm.get_integer("Number of bodies");
+    prm.leave_subsection();
+    if (!want_fluid && n_bodies > 0)
+      throw InputError("Rigid bodies/Number of bodies",
+                       "rigid bodies are obstacles in the fluid; set 'Enable fluid = true' "
+                       "or 'Number of bodies = 0'");
+
+    if (want_fluid)
+      {
+        // One time step for the scene: the top-level 'Time step'.
+        prm.enter_subsection("Fluid");
+        const double fluid_dt = prm.get_double("Time step");
+        if (fluid_dt != 1e-3 && std::abs(fluid_dt - dt) > 1e-12 * dt)
+          throw InputError("Fluid/Time step",
+                           "= " + prm.get("Time step") + " contradicts the top-level 'Time step' = " +
+                             short_string(dt) +
+                             "; the scene's time step is the top-level one (the largest step with "
+                             "'Fluid/CFL number' > 0): remove 'Fluid/Time step' or make them equal");
+        {
+          std::ostringstream s;
+          s << std::setprecision(17) << dt;
+          prm.set("Time step", s.str());
+        }
+        initial_velocity = prm.get("Initial velocity");
+        initial_pressure = prm.get("Initial pressure");
+        prm.leave_subsection();
+
+        fluid_solver = std::make_unique<Fluid::NavierStokesSolver<dim>>(comm);
+        fluid_solver->parse_parameters(prm);
+
+        const std::string vars = (dim == 2 ? "x,y" : "x,y,z");
+        FunctionParser<dim> u0(dim), p0(1);
+        try
+          {
+            u0.initialize(vars, initial_velocity, {{"pi", M_PI}});
+            for (unsigned int c = 0; c < dim; ++c)
+              u0.value(Point<dim>(), c);
+          }
+        catch (...)
+          {
+            throw InputError("Fluid/Initial velocity",
+                             "cannot parse '" + initial_velocity + "' as " + std::to_string(dim) +
+                               " expressions in " + vars + " separated by ';'");
+          }
+        try
+          {
+            p0.initialize(vars, initial_pressure, {{"pi", M_PI}});
+            p0.value(Point<dim>());
+          }
+        catch (...)
+          {
+            throw InputError("Fluid/Initial pressure",
+                             "cannot parse '" + initial_pressure + "' as an expression in " + vars);
+          }
+        fluid_solver->set_initial_velocity(u0);
+        fluid_solver->set_initial_pressure(p0);
+
+        prm.enter_subsection("Coupling");
+        kernel_name = prm.get("Delta kernel");
+        prm.leave_subsection();
+        prm.enter_subsection("Rigid bodies");
+        for (unsigned int b = 1; b <= n_bodies; ++b)
+          {
+            const std::string name = "Body " + std::to_string(b);
+            prm.enter_subsection(name);
+            bodies.push_back(std::make_unique<Coupling::RigidBody<dim>>());
+            bodies.back()->parse_parameters(prm, "Rigid bodies/" + name);
+            prm.leave_subsection();
+          }
+        prm.leave_subsection();
+        for (unsigned int b = 0; b < bodies.size(); ++b)
+          for (unsigned int o = 0; o < b; ++o)
+            if (bodies[o]->name() == bodies[b]->name())
+              throw InputError("Rigid bodies/Body " + std::to_string(b + 1) + "/Name",
+                               "'" + bodies[b]->name() + "' is also the name of body " +
+                                 std::to_string(o + 1) + "; names label the statistics columns");
+        for (auto &b : bodies)
+          b->setup(*fluid_solver, kernel_name, comm);
+      }
 
     prm.enter_subsection("Postprocess");
     postprocessor_names =
@@ -167,9 +302,61 @@ namespace fdas
 
   template <int dim>
   void
+  Simulator<dim>::print_header() const
+  {
+    pcout << "fdas: " << dim << "D scene, "
+          << Utilities::MPI::n_mpi_processes(mpi_communicator) << " MPI rank(s)\n";
+    if (solid_body)
+      pcout << "  solid: " << solid_body->n_cells() << " cells, "
+            << solid_body->n_dofs() << " dofs; " << solid_body->description() << '\n';
+    else
+      pcout << "  solid: none\n";
+    if (fluid_solver)
+      {
+        const auto &g = fluid_solver->grid();
+        pcout << "  fluid: Re = " << fluid_solver->reynolds_number() << ", grid ";
+        for (unsigned int a = 0; a < dim; ++a)
+          pcout << g.n_cells(a) << (a + 1 < dim ? " x " : "");
+        pcout << " = " << g.n_total_cells() << " cells, h = " << g.h() << ", box [";
+        for (unsigned int a = 0; a < dim; ++a)
+          pcout << g.origin()[a] << (a + 1 < dim ? ", " : "");
+        pcout << "] + [";
+        for (unsigned int a = 0; a < dim; ++a)
+          pcout << g.length(a) << (a + 1 < dim ? ", " : "");
+        pcout << "]\n  boundaries:";
+        const char *names[] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+        for (unsigned int f = 0; f < 2 * dim; ++f)
+          {
+            const auto t = fluid_solver->boundary_type(f);
+            pcout << ' ' << names[f] << ' '
+                  << (t == Fluid::BoundaryType::periodic ? "periodic" :
+                      t == Fluid::BoundaryType::velocity ? "velocity" : "outflow")
+                  << (f + 1 < 2 * dim ? "," : "");
+          }
+        pcout << "\n  rigid bodies: " << bodies.size();
+        if (!bodies.empty())
+          pcout << " (kernel '" << kernel_name << "')";
+        pcout << '\n';
+        for (const auto &b : bodies)
+          pcout << "    " << b->description() << '\n';
+      }
+    else
+      pcout << "  fluid: none (solid-only scene)\n";
+    pcout << "  gravity: " << (gravity.norm() > 0 ? (fluid_solver ? "absorbed in the pressure (fluid of constant density)" : "on") : "off")
+          << "; dt = " << dt;
+    if (fluid_solver)
+      pcout << " (largest step; CFL-controlled if 'Fluid/CFL number' > 0)";
+    pcout << ", end time = " << end_time << '\n';
+    pcout << "  postprocessors: ";
+    for (const auto &n : postprocessor_names)
+      pcout << n << (&n == &postprocessor_names.back() ? "" : ", ");
+    pcout << "\n  output directory: " << output_dir << "\n" << std::endl;
+  }
+
+  template <int dim>
+  void
   Simulator<dim>::run()
   {
-    Timer wall;
     {
       TimerOutput::Scope t(timer, "setup");
       if (solid_body)
@@ -183,19 +370,18 @@ namespace fdas
       std::filesystem::create_directories(output_dir);
     MPI_Barrier(mpi_communicator);
 
-    pcout << "fdas: " << dim << "D scene, "
-          << Utilities::MPI::n_mpi_processes(mpi_communicator) << " MPI rank(s)\n";
-    if (solid_body)
-      pcout << "  solid: " << solid_body->n_cells() << " cells, "
-            << solid_body->n_dofs() << " dofs; " << solid_body->description() << '\n';
-    pcout << "  fluid: none (solid-only scene)\n";
-    pcout << "  gravity: " << (gravity.norm() > 0 ? "on" : "off")
-          << "; dt = " << dt << ", end time = " << end_time << '\n';
-    pcout << "  postprocessors: ";
-    for (const auto &n : postprocessor_names)
-      pcout << n << (&n == &postprocessor_names.back() ? "" : ", ");
-    pcout << "\n  output directory: " << output_dir << "\n" << std::endl;
+    print_header();
+    if (fluid_solver)
+      run_fluid();
+    else
+      run_solid();
+  }
 
+  template <int dim>
+  void
+  Simulator<dim>::run_solid()
+  {
+    Timer wall;
     const unsigned int n_steps =
       static_cast<unsigned int>(std::round(end_time / dt));
     postprocess();
@@ -224,7 +410,73 @@ namespace fdas
                   << eta << " s" << std::endl;
           }
       }
+    finish(n_steps);
+  }
 
+  template <int dim>
+  void
+  Simulator<dim>::run_fluid()
+  {
+    Timer wall;
+    Fluid::NavierStokesSolver<dim> &fluid = *fluid_solver;
+    const double tol = 1e-9 * std::max(dt, 1e-300);
+    postprocess();
+    current_step = 0;
+    last_step    = (end_time <= tol);
+    while (!last_step)
+      {
+        ++current_step;
+        // Land on the end time: shorten the last step (never leave a sliver).
+        const double remaining = end_time - current_time;
+        fluid.set_maximum_time_step(remaining < dt * (1 + 1e-8) ? remaining : std::min(dt, remaining));
+        double divergence = 0;
+        {
+          TimerOutput::Scope t(timer, "fluid");
+          if (!bodies.empty())
+            {
+              fluid.clear_body_force();
+              for (const auto &b : bodies)
+                b->spread_multiplier(fluid);
+            }
+          step_size  = fluid.step();
+          divergence = fluid.relative_divergence();
+        }
+        if (!bodies.empty())
+          {
+            TimerOutput::Scope t(timer, "rigid bodies");
+            for (auto &b : bodies)
+              b->correct(fluid, step_size);
+            fluid.update_ghosts();
+          }
+        current_time = fluid.time();
+        last_step    = (current_time >= end_time - tol);
+        if (last_step)
+          current_time = end_time;
+        if (current_step % statistics_interval == 0 || last_step)
+          {
+            TimerOutput::Scope t(timer, "postprocess");
+            postprocess();
+          }
+        if (current_step % terminal_interval == 0 || last_step)
+          {
+            const double elapsed = wall.wall_time();
+            const double eta =
+              current_time > 0 ? elapsed / current_time * (end_time - current_time) : 0;
+            pcout << "step " << std::setw(6) << current_step << "  t = " << std::setw(9)
+                  << std::setprecision(5) << current_time << "  dt = " << std::setw(10)
+                  << step_size << "  CFL " << std::setw(6) << std::setprecision(3) << fluid.cfl()
+                  << "  div " << std::setw(9) << std::setprecision(2) << divergence
+                  << "  wall " << std::setprecision(3) << elapsed << " s  ETA " << eta << " s"
+                  << std::endl;
+          }
+      }
+    finish(current_step);
+  }
+
+  template <int dim>
+  void
+  Simulator<dim>::finish(const unsigned int n_steps)
+  {
     for (auto &p : postprocessors)
       {
         std::ostringstream s;
@@ -241,10 +493,13 @@ namespace fdas
       }
     if (!quiet)
       {
-        pcout << "\nsolid: " << solid_body->total_newton_iterations
-              << " Newton iterations in " << n_steps << " steps; assembly "
-              << solid_body->assembly_time << " s, linear solver "
-              << solid_body->linear_solver_time << " s\n";
+        if (solid_body)
+          pcout << "\nsolid: " << solid_body->total_newton_iterations
+                << " Newton iterations in " << n_steps << " steps; assembly "
+                << solid_body->assembly_time << " s, linear solver "
+                << solid_body->linear_solver_time << " s\n";
+        if (fluid_solver)
+          pcout << "\nfluid: " << n_steps << " steps to t = " << current_time << '\n';
         timer.print_summary();
       }
   }

@@ -6,6 +6,8 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/timer.h>
 
+#include <fdas/coupling/rigid_body.h>
+#include <fdas/fluid/navier_stokes_solver.h>
 #include <fdas/postprocess/interface.h>
 #include <fdas/postprocess/statistics.h>
 #include <fdas/solid/solid_body.h>
@@ -41,6 +43,24 @@ namespace fdas
     {
       return solid_body.get();
     }
+    /// The fluid solver (null if the scene has none).
+    const Fluid::NavierStokesSolver<dim> *
+    fluid() const
+    {
+      return fluid_solver.get();
+    }
+    /// The rigid bodies in the fluid (empty if none).
+    const std::vector<std::unique_ptr<Coupling::RigidBody<dim>>> &
+    rigid_bodies() const
+    {
+      return bodies;
+    }
+    /// End time of the run.
+    double
+    end_time_of_run() const
+    {
+      return end_time;
+    }
     /// Current time.
     double
     time() const
@@ -53,11 +73,11 @@ namespace fdas
     {
       return current_step;
     }
-    /// The time step.
+    /// The time step (of the last step; with a CFL-controlled fluid it varies).
     double
     time_step() const
     {
-      return dt;
+      return step_size;
     }
     /// True during the postprocessing of the last step.
     bool
@@ -93,16 +113,29 @@ namespace fdas
   private:
     void
     postprocess();
+    void
+    print_header() const;
+    void
+    run_solid();
+    void
+    run_fluid();
+    void
+    finish(const unsigned int n_steps);
 
     MPI_Comm                   mpi_communicator;
     dealii::ConditionalOStream pcout;
     dealii::ConditionalOStream result_out;
-    double                     end_time = 1, dt = 1e-3;
+    double                     end_time = 1, dt = 1e-3, step_size = 1e-3;
     std::string                output_dir;
     unsigned int               statistics_interval = 1, terminal_interval = 1;
     bool                       quiet = false;
     dealii::Tensor<1, dim>     gravity;
     std::unique_ptr<Solid::SolidBody<dim>>                       solid_body;
+    std::unique_ptr<Fluid::NavierStokesSolver<dim>>              fluid_solver;
+    std::vector<std::unique_ptr<Coupling::RigidBody<dim>>>       bodies;
+    std::string                                                  kernel_name;
+    std::string                                                  initial_velocity, initial_pressure;
+    double                                                       wall_time_total = 0;
     std::vector<std::string>                                     postprocessor_names;
     std::vector<std::unique_ptr<Postprocess::Interface<dim>>>    postprocessors;
     Postprocess::Statistics                                      statistics;

@@ -93,6 +93,18 @@ namespace fdas
         return comp[c].force;
       }
 
+      /// Replaces 'Time step' (the largest step; the simulator shortens the last one).
+      void
+      set_maximum_time_step(const double dt)
+      {
+        dt_max = dt;
+      }
+      /// The largest step ('Time step').
+      double
+      maximum_time_step() const
+      {
+        return dt_max;
+      }
       /// Sets the body-force fields to zero.
       void
       clear_body_force();

@@ -1,0 +1,417 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/tria.h>
+
+#include <fdas/core/input_error.h>
+#include <fdas/coupling/rigid_body.h>
+
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+namespace fdas
+{
+  namespace Coupling
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      std::string
+      vars(const int dim)
+      {
+        return dim == 2 ? "x,y,t" : "x,y,z,t";
+      }
+
+      template <int dim>
+      Point<dim>
+      parse_point(const std::string &s, const std::string &where)
+      {
+        const auto parts = Utilities::split_string_list(s);
+        if (parts.size() != dim)
+          throw InputError(where, "needs " + std::to_string(dim) + " comma-separated numbers, got '" + s + "'");
+        Point<dim> p;
+        for (unsigned int d = 0; d < dim; ++d)
+          try
+            {
+              p[d] = std::stod(parts[d]);
+            }
+          catch (...)
+            {
+              throw InputError(where, "'" + parts[d] + "' is not a number");
+            }
+        return p;
+      }
+
+      // Largest edge-like size of the cells of a mesh.
+      template <int dim>
+      double
+      cell_size(const Triangulation<dim> &tria)
+      {
+        return GridTools::maximal_cell_diameter(tria) / std::sqrt(double(dim));
+      }
+    } // namespace
+
+
+    template <int dim>
+    void
+    RigidBody<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry("Name", "body", Patterns::Anything(),
+                        "Label of the body in the statistics columns, e.g. drag(NAME), c_D(NAME).");
+      prm.declare_entry("Shape", "disk", Patterns::Selection("disk|box"),
+                        "disk: a circle (2D) or a cylinder along z (3D; length 'Length') "
+                        "around 'Center' with radius 'Radius', meshed by "
+                        "GridGenerator::hyper_ball and refined; box: the box between 'Lower "
+                        "corner' and 'Upper corner', subdivided.");
+      prm.declare_entry("Center", dim == 2 ? "0, 0" : "0, 0, 0", Patterns::Anything(),
+                        "Centre of a disk / cylinder; the point about which the torque is reported "
+                        "(for a box too).");
+      prm.declare_entry("Radius", "0.5", Patterns::Double(0), "Radius of a disk / cylinder.");
+      prm.declare_entry("Length", "1", Patterns::Double(0),
+                        "3D disk: length of the cylinder along z (centred on 'Center').");
+      prm.declare_entry("Lower corner", dim == 2 ? "0, 0" : "0, 0, 0", Patterns::Anything(),
+                        "Box: lower corner.");
+      prm.declare_entry("Upper corner", dim == 2 ? "1, 1" : "1, 1, 1", Patterns::Anything(),
+                        "Box: upper corner.");
+      prm.declare_entry("Marker spacing", "0.5", Patterns::Double(0.05, 2),
+                        "Largest cell size of the body mesh in units of the grid spacing h "
+                        "(the disk mesh is refined globally until it is reached).");
+      prm.declare_entry("Quadrature", "trapezoidal", Patterns::Selection("trapezoidal|gauss"),
+                        "Markers: trapezoidal = the mesh vertices with lumped weights (the "
+                        "paper's choice), gauss = the 2^dim Gauss points of every cell; weights JxW.");
+      prm.declare_entry("Velocity", dim == 2 ? "0; 0" : "0; 0; 0", Patterns::Anything(),
+                        "Prescribed velocity u_s(x, y, [z,] t) of the body (dim expressions separated "
+                        "by ';'); the markers move with it. 0 for a fixed obstacle.");
+      prm.declare_entry("Reference velocity", "1", Patterns::Double(0),
+                        "U_ref of the force coefficients c = 2 F / (U_ref^2 L_ref) (density 1).");
+      prm.declare_entry("Reference length", "1", Patterns::Double(0),
+                        "L_ref of the force coefficients (the diameter for a cylinder; in 3D "
+                        "the projected area is U_ref-independent: use L_ref = D * span).");
+      prm.declare_entry("Force scale", "1", Patterns::Double(0),
+                        "Factor applied to the drag, lift and torque columns (e.g. rho U^2 L to "
+                        "report N/m); the coefficients are not scaled.");
+    }
+
+
+    template <int dim>
+    void
+    RigidBody<dim>::parse_parameters(ParameterHandler &prm, const std::string &p)
+    {
+      path      = p;
+      body_name = prm.get("Name");
+      if (body_name.empty() || body_name.find_first_of(" ()\t") != std::string::npos)
+        throw InputError(path + "/Name", "must be non-empty without spaces or parentheses, got '" +
+                                           body_name + "'");
+      shape      = prm.get("Shape");
+      quadrature = prm.get("Quadrature");
+      center     = parse_point<dim>(prm.get("Center"), path + "/Center");
+      radius     = prm.get_double("Radius");
+      length     = prm.get_double("Length");
+      lower      = parse_point<dim>(prm.get("Lower corner"), path + "/Lower corner");
+      upper      = parse_point<dim>(prm.get("Upper corner"), path + "/Upper corner");
+      spacing    = prm.get_double("Marker spacing");
+      reference_velocity = prm.get_double("Reference velocity");
+      reference_length   = prm.get_double("Reference length");
+      the_force_scale    = prm.get_double("Force scale");
+      if (!(reference_velocity > 0) || !(reference_length > 0))
+        throw InputError(path + "/Reference velocity", "reference velocity and length must be positive");
+      if (shape == "disk" && !(radius > 0))
+        throw InputError(path + "/Radius", "must be positive");
+      if (shape == "box")
+        for (unsigned int d = 0; d < dim; ++d)
+          if (!(upper[d] > lower[d]))
+            throw InputError(path + "/Upper corner", "must exceed 'Lower corner' in every component");
+
+      const std::string expr = prm.get("Velocity");
+      velocity_function      = std::make_unique<FunctionParser<dim>>(dim);
+      try
+        {
+          velocity_function->initialize(vars(dim), expr, {{"pi", M_PI}}, true);
+          for (unsigned int c = 0; c < dim; ++c)
+            velocity_function->value(Point<dim>(), c);
+        }
+      catch (...)
+        {
+          throw InputError(path + "/Velocity", "cannot parse '" + expr + "' as " + std::to_string(dim) +
+                                                 " expressions in " + vars(dim) + " separated by ';'");
+        }
+      moving = false;
+      for (const auto &s : Utilities::split_string_list(expr, ';'))
+        if (s != "0" && s != "0.0" && s != "0.")
+          moving = true;
+    }
+
+
+    template <int dim>
+    void
+    RigidBody<dim>::setup(const Fluid::NavierStokesSolver<dim> &fluid,
+                          const std::string                    &kernel_name,
+                          const MPI_Comm                        comm)
+    {
+      mpi_comm        = comm;
+      kernel          = kernel_name;
+      const double h  = fluid.grid().h();
+      const double target = spacing * h;
+
+      Triangulation<dim> tria;
+      if (shape == "disk")
+        {
+          if constexpr (dim == 2)
+            {
+              GridGenerator::hyper_ball(tria, center, radius);
+              while (cell_size(tria) > target)
+                tria.refine_global(1);
+            }
+          else
+            {
+              Triangulation<2> disk, flat;
+              GridGenerator::hyper_ball(disk, Point<2>(center[0], center[1]), radius);
+              while (cell_size(disk) > target)
+                disk.refine_global(1);
+              GridGenerator::flatten_triangulation(disk, flat);
+              const unsigned int slices = std::max(2u, unsigned(std::ceil(length / target)) + 1);
+              GridGenerator::extrude_triangulation(flat, slices, length, tria);
+              Tensor<1, dim> shift;
+              shift[2] = center[2] - 0.5 * length;
+              GridTools::shift(shift, tria);
+            }
+        }
+      else
+        {
+          std::vector<unsigned int> rep(dim);
+          for (unsigned int d = 0; d < dim; ++d)
+            rep[d] = std::max(1u, unsigned(std::ceil((upper[d] - lower[d]) / target)));
+          GridGenerator::subdivided_hyper_rectangle(tria, rep, lower, upper);
+        }
+
+      // Markers and weights.
+      X.clear();
+      JxW.clear();
+      const FE_Q<dim>   fe(1);
+      const MappingQ1<dim> mapping;
+      if (quadrature == "gauss")
+        {
+          const QGauss<dim> q(2);
+          FEValues<dim>     fev(mapping, fe, q, update_quadrature_points | update_JxW_values);
+          for (const auto &cell : tria.active_cell_iterators())
+            {
+              fev.reinit(cell);
+              for (unsigned int i = 0; i < q.size(); ++i)
+                {
+                  X.push_back(fev.quadrature_point(i));
+                  JxW.push_back(fev.JxW(i));
+                }
+            }
+        }
+      else
+        {
+          const QTrapezoid<dim> q;
+          FEValues<dim>         fev(mapping, fe, q, update_quadrature_points | update_JxW_values);
+          std::map<unsigned int, std::size_t> marker_of_vertex;
+          for (const auto &cell : tria.active_cell_iterators())
+            {
+              fev.reinit(cell);
+              for (unsigned int i = 0; i < q.size(); ++i)
+                {
+                  // Trapezoidal points are the vertices; match them by position.
+                  unsigned int vi = numbers::invalid_unsigned_int;
+                  for (const unsigned int v : cell->vertex_indices())
+                    if (cell->vertex(v).distance(fev.quadrature_point(i)) < 1e-10 * (h + radius))
+                      vi = cell->vertex_index(v);
+                  AssertThrow(vi != numbers::invalid_unsigned_int, ExcInternalError());
+                  auto it = marker_of_vertex.find(vi);
+                  if (it == marker_of_vertex.end())
+                    {
+                      marker_of_vertex[vi] = X.size();
+                      X.push_back(fev.quadrature_point(i));
+                      JxW.push_back(fev.JxW(i));
+                    }
+                  else
+                    JxW[it->second] += fev.JxW(i);
+                }
+            }
+        }
+
+      // Every marker's kernel support inside the grid (non-periodic axes), every
+      // marker inside the box (periodic axes).
+      KernelInterpolation<dim> probe;
+      probe.select_kernel(kernel, "Coupling/Delta kernel");
+      const double reach = 0.5 * probe.kernel().support() * h;
+      const char  *axes  = "xyz";
+      for (unsigned int a = 0; a < dim; ++a)
+        {
+          const double lo = fluid.grid().origin()[a], hi = lo + fluid.grid().length(a);
+          const bool   periodic = fluid.boundary_type(2 * a) == Fluid::BoundaryType::periodic;
+          double       xmin = 1e300, xmax = -1e300;
+          for (const auto &x : X)
+            {
+              xmin = std::min(xmin, x[a]);
+              xmax = std::max(xmax, x[a]);
+            }
+          const std::string what = (shape == "disk" ? path + "/Center" : path + "/Lower corner");
+          std::ostringstream s;
+          s << std::setprecision(6);
+          if (xmin < lo || xmax > hi)
+            {
+              s << "body '" << body_name << "' extends over [" << xmin << ", " << xmax << "] along "
+                << axes[a] << ", outside the fluid grid [" << lo << ", " << hi
+                << "]; move it into the grid (Fluid/Grid).";
+              throw InputError(what, s.str());
+            }
+          if (!periodic && (xmin - lo < reach || hi - xmax < reach))
+            {
+              s << "body '" << body_name << "' extends over [" << xmin << ", " << xmax << "] along "
+                << axes[a] << ", closer to the non-periodic boundary of the grid [" << lo << ", " << hi
+                << "] than the support of the '" << kernel << "' kernel (" << reach
+                << "); keep it at least that far from the faces " << axes[a] << "- and " << axes[a]
+                << "+.";
+              throw InputError(what, s.str());
+            }
+        }
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          interp[c].select_kernel(kernel, "Coupling/Delta kernel");
+          lambda[c].assign(X.size(), 0.0);
+        }
+      reinit_kernels(fluid);
+      have_momentum = false;
+    }
+
+
+    template <int dim>
+    void
+    RigidBody<dim>::reinit_kernels(const Fluid::NavierStokesSolver<dim> &fluid)
+    {
+      for (unsigned int c = 0; c < dim; ++c)
+        interp[c].reinit(fluid.lattice(c), X, mpi_comm);
+    }
+
+
+    template <int dim>
+    double
+    RigidBody<dim>::volume() const
+    {
+      double v = 0;
+      for (const double w : JxW)
+        v += w;
+      return v;
+    }
+
+
+    template <int dim>
+    std::string
+    RigidBody<dim>::description() const
+    {
+      std::ostringstream s;
+      s << std::setprecision(4) << "rigid body '" << body_name << "': " << shape << ", " << X.size() << ' '
+        << quadrature << " markers, volume " << volume() << (moving ? ", prescribed motion" : ", fixed");
+      return s.str();
+    }
+
+
+    template <int dim>
+    void
+    RigidBody<dim>::prescribed_velocity(const double t, std::vector<std::array<double, dim>> &us) const
+    {
+      us.resize(X.size());
+      if (!moving)
+        {
+          for (auto &u : us)
+            u.fill(0.0);
+          return;
+        }
+      velocity_function->set_time(t);
+      for (std::size_t m = 0; m < X.size(); ++m)
+        for (unsigned int c = 0; c < dim; ++c)
+          us[m][c] = velocity_function->value(X[m], c);
+    }
+
+
+    template <int dim>
+    void
+    RigidBody<dim>::spread_multiplier(Fluid::NavierStokesSolver<dim> &fluid) const
+    {
+      for (unsigned int c = 0; c < dim; ++c)
+        interp[c].spread(lambda[c], JxW, fluid.body_force(c));
+    }
+
+
+    template <int dim>
+    void
+    RigidBody<dim>::correct(Fluid::NavierStokesSolver<dim> &fluid, const double dt)
+    {
+      std::vector<std::array<double, dim>> us;
+      prescribed_velocity(fluid.time(), us);
+      // The fluid step moved the frame origin: weights on the new lattices.
+      reinit_kernels(fluid);
+
+      std::vector<double> ustar, dl(X.size());
+      last_slip = 0;
+      Tensor<1, dim> lambda_sum, momentum;
+      Tensor<1, 3>   lambda_moment, angular;
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          interp[c].interpolate(fluid.velocity(c), ustar);
+          for (std::size_t m = 0; m < X.size(); ++m)
+            {
+              dl[m] = (us[m][c] - ustar[m]) / dt;
+              lambda[c][m] += dl[m];
+              last_slip = std::max(last_slip, std::abs(dl[m]) * dt);
+            }
+          std::vector<double> du(fluid.velocity(c).size(), 0.0);
+          interp[c].spread(dl, JxW, du);
+          auto &u = fluid.velocity(c);
+          for (std::size_t i = 0; i < u.size(); ++i)
+            u[i] += dt * du[i];
+        }
+
+      for (std::size_t m = 0; m < X.size(); ++m)
+        {
+          Tensor<1, 3> r, l, v;
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              r[c] = X[m][c] - center[c];
+              l[c] = lambda[c][m];
+              v[c] = us[m][c];
+              lambda_sum[c] += lambda[c][m] * JxW[m];
+              momentum[c] += us[m][c] * JxW[m];
+            }
+          lambda_moment += cross_product_3d(r, l) * JxW[m];
+          angular += cross_product_3d(r, v) * JxW[m];
+        }
+      if (!have_momentum)
+        {
+          momentum_old = momentum;
+          angular_old  = angular;
+          have_momentum = true;
+        }
+      the_force  = -lambda_sum + (momentum - momentum_old) / dt;
+      the_torque = -lambda_moment + (angular - angular_old) / dt;
+      momentum_old = momentum;
+      angular_old  = angular;
+
+      // The markers move with the prescribed velocity (and so does the centre).
+      if (moving)
+        {
+          Tensor<1, dim> mean;
+          for (std::size_t m = 0; m < X.size(); ++m)
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                X[m][c] += dt * us[m][c];
+                mean[c] += us[m][c] * JxW[m];
+              }
+          center += dt * mean / volume();
+        }
+    }
+
+    template class RigidBody<2>;
+    template class RigidBody<3>;
+  } // namespace Coupling
+} // namespace fdas
