@@ -1,0 +1,114 @@
+// User mistakes in fluid scenes stop before any work: exit code 1, one line on
+// stderr that names the parameter, and no output directory. Rigid bodies
+// outside the grid or within the kernel support of a wall, fluid and elastic
+// solid together (coupling not implemented yet), neither, contradictory time
+// steps, rigid bodies without the fluid.
+#include <deal.II/base/mpi.h>
+
+#include <fdas/core/command_line.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests.h"
+
+namespace
+{
+  const std::string base = R"(
+set Dimension    = 2
+set End time     = 0.1
+set Time step    = 0.05
+set Enable solid = false
+set Enable fluid = true
+subsection Output
+  set Directory = fluid-bad-input-output
+  set Verbosity = quiet
+end
+subsection Fluid
+  set FFTW planning = estimate
+  subsection Grid
+    set Box size      = 4, 2
+    set Cells along x = 32
+  end
+  subsection Boundary y-
+    set Type = velocity
+  end
+  subsection Boundary y+
+    set Type = velocity
+  end
+end
+subsection Coupling
+  set Delta kernel = Peskin 4-point
+end
+subsection Postprocess
+  set List of postprocessors = fluid statistics
+end
+)";
+
+  std::string
+  body(const std::string &center, const double radius)
+  {
+    return "subsection Rigid bodies\n set Number of bodies = 1\n subsection Body 1\n"
+           "  set Name = cylinder\n  set Center = " + center + "\n  set Radius = " +
+           std::to_string(radius) + "\n end\nend\n";
+  }
+
+  void
+  expect_input_error(const std::string &name, const std::string &prm_text, const std::string &must_contain)
+  {
+    std::filesystem::remove_all("fluid-bad-input-output");
+    const std::string file = "fluid_bad_input_case.prm";
+    std::ofstream(file) << prm_text;
+    std::ostringstream out, err;
+    const int          code    = fdas::run_command_line({file}, out, err);
+    const std::string  message = err.str();
+    const auto         n_lines = std::count(message.begin(), message.end(), '\n');
+    dealii::deallog << name << ": exit " << code << ", " << n_lines << " line(s): " << message;
+    check(code == 1, name + ": exit code 1", std::to_string(code));
+    check(n_lines == 1, name + ": one line", message);
+    check(message.find(must_contain) != std::string::npos, name + ": message names '" + must_contain + "'",
+          message);
+    check(!std::filesystem::exists("fluid-bad-input-output"), name + ": no output written");
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  InitLog                                  log;
+
+  // A valid scene runs (exit 0): the cases below differ from it in one place.
+  {
+    std::filesystem::remove_all("fluid-bad-input-output");
+    std::ofstream("fluid_bad_input_case.prm") << base + body("2, 1", 0.4);
+    std::ostringstream out, err;
+    const int          code = fdas::run_command_line({"fluid_bad_input_case.prm"}, out, err);
+    check(code == 0, "valid scene with a body runs", err.str());
+    std::filesystem::remove_all("fluid-bad-input-output");
+  }
+  // h = 1/8; Peskin 4-point reaches 2 h = 0.25 from a marker.
+  expect_input_error("body outside the grid", base + body("5, 1", 0.4), "Rigid bodies/Body 1/Center");
+  expect_input_error("body through a periodic face", base + body("0.2, 1", 0.4), "Rigid bodies/Body 1/Center");
+  expect_input_error("body within the kernel support of a wall", base + body("2, 1.6", 0.4),
+                     "Rigid bodies/Body 1/Center");
+  expect_input_error("fluid and elastic solid together",
+                     base + "set Enable solid = true\n", "Enable solid");
+  expect_input_error("neither fluid nor solid", base + "set Enable fluid = false\n", "Enable fluid");
+  expect_input_error("contradictory time steps",
+                     base + "subsection Fluid\n set Time step = 0.01\nend\n", "Fluid/Time step");
+  expect_input_error("rigid bodies without the fluid",
+                     base + "set Enable fluid = false\nset Enable solid = true\n" + body("2, 1", 0.4),
+                     "Rigid bodies/Number of bodies");
+  expect_input_error("bad initial velocity",
+                     base + "subsection Fluid\n set Initial velocity = sin(q); 0\nend\n",
+                     "Fluid/Initial velocity");
+  expect_input_error("duplicate body names",
+                     base + "subsection Rigid bodies\n set Number of bodies = 2\n subsection Body 1\n"
+                            "  set Center = 1, 1\n  set Radius = 0.3\n end\n subsection Body 2\n"
+                            "  set Center = 3, 1\n  set Radius = 0.3\n end\nend\n",
+                     "Rigid bodies/Body 2/Name");
+  std::filesystem::remove("fluid_bad_input_case.prm");
+  return n_failed_checks() != 0;
+}
