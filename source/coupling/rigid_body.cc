@@ -83,6 +83,12 @@ namespace fdas
       prm.declare_entry("Marker spacing", "0.5", Patterns::Double(0.05, 2),
                         "Largest cell size of the body mesh in units of the grid spacing h "
                         "(the disk mesh is refined globally until it is reached).");
+      prm.declare_entry("Retraction", "0", Patterns::Double(0, 2),
+                        "Move the body's surface inwards by this many grid spacings h before "
+                        "placing the markers (radius R - r h; a box shrinks by r h on every side). "
+                        "The delta kernel smears the forcing about half its support beyond the "
+                        "outermost markers; retraction (Breugem 2012 uses 0.3 h) compensates the "
+                        "resulting thicker effective body. 0: markers up to the true surface.");
       prm.declare_entry("Quadrature", "trapezoidal", Patterns::Selection("trapezoidal|gauss"),
                         "Markers: trapezoidal = the mesh vertices with lumped weights (the "
                         "paper's choice), gauss = the 2^dim Gauss points of every cell; weights JxW.");
@@ -117,6 +123,7 @@ namespace fdas
       lower      = parse_point<dim>(prm.get("Lower corner"), path + "/Lower corner");
       upper      = parse_point<dim>(prm.get("Upper corner"), path + "/Upper corner");
       spacing    = prm.get_double("Marker spacing");
+      retraction = prm.get_double("Retraction");
       reference_velocity = prm.get_double("Reference velocity");
       reference_length   = prm.get_double("Reference length");
       the_force_scale    = prm.get_double("Force scale");
@@ -159,20 +166,33 @@ namespace fdas
       kernel          = kernel_name;
       const double h  = fluid.grid().h();
       const double target = spacing * h;
+      const double r_eff  = radius - retraction * h;
+      Point<dim>   lo_eff = lower, hi_eff = upper;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          lo_eff[d] += retraction * h;
+          hi_eff[d] -= retraction * h;
+        }
+      if (shape == "disk" && !(r_eff > 0))
+        throw InputError(path + "/Retraction", "retracts the whole disk (R - r h <= 0)");
+      if (shape == "box")
+        for (unsigned int d = 0; d < dim; ++d)
+          if (!(hi_eff[d] > lo_eff[d]))
+            throw InputError(path + "/Retraction", "retracts the whole box");
 
       Triangulation<dim> tria;
       if (shape == "disk")
         {
           if constexpr (dim == 2)
             {
-              GridGenerator::hyper_ball(tria, center, radius);
+              GridGenerator::hyper_ball(tria, center, r_eff);
               while (cell_size(tria) > target)
                 tria.refine_global(1);
             }
           else
             {
               Triangulation<2> disk, flat;
-              GridGenerator::hyper_ball(disk, Point<2>(center[0], center[1]), radius);
+              GridGenerator::hyper_ball(disk, Point<2>(center[0], center[1]), r_eff);
               while (cell_size(disk) > target)
                 disk.refine_global(1);
               GridGenerator::flatten_triangulation(disk, flat);
@@ -187,8 +207,8 @@ namespace fdas
         {
           std::vector<unsigned int> rep(dim);
           for (unsigned int d = 0; d < dim; ++d)
-            rep[d] = std::max(1u, unsigned(std::ceil((upper[d] - lower[d]) / target)));
-          GridGenerator::subdivided_hyper_rectangle(tria, rep, lower, upper);
+            rep[d] = std::max(1u, unsigned(std::ceil((hi_eff[d] - lo_eff[d]) / target)));
+          GridGenerator::subdivided_hyper_rectangle(tria, rep, lo_eff, hi_eff);
         }
 
       // Markers and weights.
@@ -311,7 +331,10 @@ namespace fdas
     {
       std::ostringstream s;
       s << std::setprecision(4) << "rigid body '" << body_name << "': " << shape << ", " << X.size() << ' '
-        << quadrature << " markers, volume " << volume() << (moving ? ", prescribed motion" : ", fixed");
+        << quadrature << " markers, volume " << volume();
+      if (retraction > 0)
+        s << " (surface retracted by " << retraction << " h)";
+      s << (moving ? ", prescribed motion" : ", fixed");
       return s.str();
     }
 

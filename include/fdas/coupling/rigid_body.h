@@ -132,7 +132,7 @@ namespace fdas
       dealii::Point<dim>                            center;
       double                                        radius = 0.5, length = 1;
       dealii::Point<dim>                            lower, upper;
-      double                                        spacing = 0.5;
+      double                                        spacing = 0.5, retraction = 0;
       double                                        reference_velocity = 1, reference_length = 1;
       double                                        the_force_scale = 1;
       std::unique_ptr<dealii::FunctionParser<dim>>  velocity_function;
