@@ -441,6 +441,16 @@ namespace fdas
           step_size  = fluid.step();
           divergence = fluid.relative_divergence();
         }
+        // A CFL-controlled step that collapses means the velocity is blowing up.
+        if (step_size < 1e-4 * dt && end_time - fluid.time() > 1e-4 * dt)
+          {
+            std::ostringstream s;
+            s << "the CFL-controlled time step collapsed to " << step_size << " (1e-4 of 'Time step' = "
+              << dt << "; CFL " << fluid.cfl() << "): the velocity grows without bound. Refine the "
+              << "grid, lower 'Fluid/CFL number', or check the boundary conditions (backflow at an "
+              << "outflow face is a common cause).";
+            throw NumericalError(current_step, fluid.time(), s.str());
+          }
         if (!bodies.empty())
           {
             TimerOutput::Scope t(timer, "rigid bodies");
