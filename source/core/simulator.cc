@@ -426,9 +426,13 @@ namespace fdas
     while (!last_step)
       {
         ++current_step;
-        // Land on the end time: shorten the last step (never leave a sliver).
+        // Fixed steps land on the end time; a CFL-controlled run ends with the first
+        // step that reaches it (it may overshoot by less than one step). Never shorten
+        // a step to land exactly: the multiplier increment (u_s - u*(X))/dt divides the
+        // residual slip of the previous correction by dt, so a sliver of a step would
+        // put a spike into the body forces.
         const double remaining = end_time - current_time;
-        fluid.set_maximum_time_step(remaining < dt * (1 + 1e-8) ? remaining : std::min(dt, remaining));
+        fluid.set_maximum_time_step(std::abs(remaining - dt) < 1e-8 * dt ? remaining : dt);
         double divergence = 0;
         {
           TimerOutput::Scope t(timer, "fluid");
@@ -460,7 +464,7 @@ namespace fdas
           }
         current_time = fluid.time();
         last_step    = (current_time >= end_time - tol);
-        if (last_step)
+        if (last_step && std::abs(current_time - end_time) <= tol)
           current_time = end_time;
         if (current_step % statistics_interval == 0 || last_step)
           {
@@ -471,7 +475,7 @@ namespace fdas
           {
             const double elapsed = wall.wall_time();
             const double eta =
-              current_time > 0 ? elapsed / current_time * (end_time - current_time) : 0;
+              current_time > 0 ? std::max(0.0, elapsed / current_time * (end_time - current_time)) : 0;
             pcout << "step " << std::setw(6) << current_step << "  t = " << std::setw(9)
                   << std::setprecision(5) << current_time << "  dt = " << std::setw(10)
                   << step_size << "  CFL " << std::setw(6) << std::setprecision(3) << fluid.cfl()
