@@ -18,6 +18,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/tensor.h>
+
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -61,7 +62,8 @@ namespace internal
     using type = Sacado::ELRCacheFad::SFad<T, N>;
   };
   template <typename T, int N>
-  struct ProductTypeImpl<Sacado::ELRCacheFad::SFad<T, N>, Sacado::ELRCacheFad::SFad<T, N>>
+  struct ProductTypeImpl<Sacado::ELRCacheFad::SFad<T, N>,
+                         Sacado::ELRCacheFad::SFad<T, N>>
   {
     using type = Sacado::ELRCacheFad::SFad<T, N>;
   };
@@ -89,7 +91,8 @@ namespace internal
     using type = Sacado::Fad::Exp::GeneralFad<S>;
   };
   template <typename S>
-  struct ProductTypeImpl<Sacado::Fad::Exp::GeneralFad<S>, Sacado::Fad::Exp::GeneralFad<S>>
+  struct ProductTypeImpl<Sacado::Fad::Exp::GeneralFad<S>,
+                         Sacado::Fad::Exp::GeneralFad<S>>
   {
     using type = Sacado::Fad::Exp::GeneralFad<S>;
   };
@@ -127,8 +130,9 @@ namespace
   ActiveStrain<dim>
   active_strain(const Point<dim> &p)
   {
-    const double lambda = 1 - 0.12 * std::sin(2 * M_PI * p[0]) * (p[1] > 0.015 ? 1 : 0.5);
-    const double lt     = std::pow(lambda, -0.8);
+    const double lambda =
+      1 - 0.12 * std::sin(2 * M_PI * p[0]) * (p[1] > 0.015 ? 1 : 0.5);
+    const double   lt = std::pow(lambda, -0.8);
     Tensor<1, dim> a;
     const double   theta = 0.3 * std::sin(M_PI * p[0]);
     a[0]                 = std::cos(theta);
@@ -203,9 +207,10 @@ namespace
             F_ad[i][j]      = independent<Number>(F[i][j], i * dim + j);
             Fa_inv_ad[i][j] = Fa_inverse[i][j];
           }
-      const Tensor<2, dim, Number> Fe = F_ad * Fa_inv_ad;
-      Number psi = (part == EnergyPart::distortional) ? distortional_energy<Number>(Fe) :
-                                                        volumetric_energy<Number>(Fe);
+      const Tensor<2, dim, Number> Fe  = F_ad * Fa_inv_ad;
+      Number                       psi = (part == EnergyPart::distortional) ?
+                                           distortional_energy<Number>(Fe) :
+                                           volumetric_energy<Number>(Fe);
       psi *= det_Fa;
       for (unsigned int k = 0; k < n_independent; ++k)
         {
@@ -215,7 +220,8 @@ namespace
             {
               response.P[k / dim][k % dim] = psi.dx(k).val();
               for (unsigned int l = 0; l < n_independent; ++l)
-                response.A[k / dim][k % dim][l / dim][l % dim] = psi.dx(k).dx(l);
+                response.A[k / dim][k % dim][l / dim][l % dim] =
+                  psi.dx(k).dx(l);
             }
         }
       if constexpr (std::is_same_v<Number, AD1>)
@@ -264,11 +270,12 @@ namespace
             Fe[i][j] = AD1(n, i * dim + j, Fe_d[i][j]);
           else
             Fe[i][j] = AD2(n, i * dim + j, AD1(n, i * dim + j, Fe_d[i][j]));
-      const Number psi = (part == EnergyPart::distortional) ?
-                           (double_constants ?
-                              SeedAD<dim>::template distortional_energy_dc<Number>(Fe) :
-                              SeedAD<dim>::template distortional_energy<Number>(Fe)) :
-                           SeedAD<dim>::template volumetric_energy<Number>(Fe);
+      const Number psi =
+        (part == EnergyPart::distortional) ?
+          (double_constants ?
+             SeedAD<dim>::template distortional_energy_dc<Number>(Fe) :
+             SeedAD<dim>::template distortional_energy<Number>(Fe)) :
+          SeedAD<dim>::template volumetric_energy<Number>(Fe);
       Tensor<2, dim> S;
       if constexpr (std::is_same_v<Number, AD1>)
         {
@@ -281,8 +288,8 @@ namespace
           Tensor<4, dim> T; // T_iKkL = C_iKkM Fa^-1_LM
           for (unsigned int a = 0; a < n; ++a)
             {
-              const auto &da        = psi.dx(a);
-              S[a / dim][a % dim]   = da.val();
+              const auto &da      = psi.dx(a);
+              S[a / dim][a % dim] = da.val();
               for (unsigned int k = 0; k < dim; ++k)
                 for (unsigned int L = 0; L < dim; ++L)
                   {
@@ -349,7 +356,8 @@ namespace
           const Tensor<2, dim> Ca_inv = Fa_inverse * transpose(Fa_inverse);
           const Tensor<2, dim> FC     = F * Ca_inv;
           // Fe : Fe = F Ca^-1 : F
-          r.energy = det_Fa * (0.5 * G * (scalar_product(FC, F) - dim) - G * ln_Je);
+          r.energy =
+            det_Fa * (0.5 * G * (scalar_product(FC, F) - dim) - G * ln_Je);
           const double g = det_Fa * G;
           for (unsigned int i = 0; i < dim; ++i)
             for (unsigned int J = 0; J < dim; ++J)
@@ -359,8 +367,8 @@ namespace
               for (unsigned int J = 0; J < dim; ++J)
                 for (unsigned int k = 0; k < dim; ++k)
                   for (unsigned int L = 0; L < dim; ++L)
-                    r.A[i][J][k][L] =
-                      g * ((i == k ? Ca_inv[J][L] : 0.) + Finv[J][k] * Finv[L][i]);
+                    r.A[i][J][k][L] = g * ((i == k ? Ca_inv[J][L] : 0.) +
+                                           Finv[J][k] * Finv[L][i]);
         }
       else
         {
@@ -374,8 +382,8 @@ namespace
               for (unsigned int J = 0; J < dim; ++J)
                 for (unsigned int k = 0; k < dim; ++k)
                   for (unsigned int L = 0; L < dim; ++L)
-                    r.A[i][J][k][L] =
-                      l * (Finv[J][i] * Finv[L][k] - ln_Je * Finv[J][k] * Finv[L][i]);
+                    r.A[i][J][k][L] = l * (Finv[J][i] * Finv[L][k] -
+                                           ln_Je * Finv[J][k] * Finv[L][i]);
         }
     }
   };
@@ -408,19 +416,25 @@ namespace
       , dof_handler(triangulation)
       , mapping(1)
     {
-      GridGenerator::subdivided_hyper_rectangle(triangulation, rep, Point<dim>(), extent, true);
+      GridGenerator::subdivided_hyper_rectangle(
+        triangulation, rep, Point<dim>(), extent, true);
       dof_handler.distribute_dofs(fe);
       locally_owned    = dof_handler.locally_owned_dofs();
       locally_relevant = DoFTools::extract_locally_relevant_dofs(dof_handler);
       constraints.reinit(locally_relevant);
       // clamped at x = 0 (boundary id 0), as the beams of the scenes
-      VectorTools::interpolate_boundary_values(mapping, dof_handler, 0,
-                                               Functions::ZeroFunction<dim>(dim),
+      VectorTools::interpolate_boundary_values(mapping,
+                                               dof_handler,
+                                               0,
+                                               Functions::ZeroFunction<dim>(
+                                                 dim),
                                                constraints);
       constraints.close();
       DynamicSparsityPattern dsp(locally_relevant);
       DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);
-      SparsityTools::distribute_sparsity_pattern(dsp, locally_owned, MPI_COMM_WORLD,
+      SparsityTools::distribute_sparsity_pattern(dsp,
+                                                 locally_owned,
+                                                 MPI_COMM_WORLD,
                                                  locally_relevant);
       matrix.reinit(locally_owned, locally_owned, dsp, MPI_COMM_WORLD);
       residual.reinit(locally_owned, MPI_COMM_WORLD);
@@ -462,7 +476,8 @@ namespace
       u_ghosted.reinit(locally_owned, locally_relevant, MPI_COMM_WORLD);
       u_ghosted = u;
 
-      // active strain at the Gauss points and the centres, as SolidBody stores it
+      // active strain at the Gauss points and the centres, as SolidBody stores
+      // it
       const QGauss<dim> quadrature(2), center(1);
       FEValues<dim>     fv(mapping, fe, quadrature, update_quadrature_points);
       FEValues<dim>     fc(mapping, fe, center, update_quadrature_points);
@@ -476,7 +491,8 @@ namespace
             fc.reinit(cell);
             const unsigned index = cell->active_cell_index();
             for (unsigned q = 0; q < n_q; ++q)
-              fa_gauss[index * n_q + q] = active_strain<dim>(fv.quadrature_point(q));
+              fa_gauss[index * n_q + q] =
+                active_strain<dim>(fv.quadrature_point(q));
             fa_center[index] = active_strain<dim>(fc.quadrature_point(0));
           }
     }
@@ -492,8 +508,14 @@ namespace
       residual = 0;
       const QGauss<dim>  quadrature(2);
       const QGauss<dim>  center(1);
-      FEValues<dim>      fe_values(mapping, fe, quadrature, update_gradients | update_JxW_values);
-      FEValues<dim>      fe_center(mapping, fe, center, update_gradients | update_JxW_values);
+      FEValues<dim>      fe_values(mapping,
+                              fe,
+                              quadrature,
+                              update_gradients | update_JxW_values);
+      FEValues<dim>      fe_center(mapping,
+                              fe,
+                              center,
+                              update_gradients | update_JxW_values);
       const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
       const unsigned int n_q           = quadrature.size();
       FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell);
@@ -507,10 +529,10 @@ namespace
       bool                        valid  = true;
       double                      energy = 0;
 
-      auto integrate = [&](FEValues<dim>         &fev,
-                           const unsigned int     q,
+      auto integrate = [&](FEValues<dim>           &fev,
+                           const unsigned int       q,
                            const ActiveStrain<dim> &fa,
-                           const EnergyPart       part) {
+                           const EnergyPart         part) {
         for (unsigned int i = 0; i < dofs_per_cell; ++i)
           grad[i] = fev.shape_grad(i, q);
         Tensor<2, dim> F = unit_symmetric_tensor<dim>();
@@ -522,7 +544,8 @@ namespace
             valid = false;
             return;
           }
-        material.evaluate(F, fa.Fa_inverse, fa.det_Fa, part, want_tangent, response);
+        material.evaluate(
+          F, fa.Fa_inverse, fa.det_Fa, part, want_tangent, response);
         const double JxW = fev.JxW(q);
         energy += response.energy * JxW;
         for (unsigned int i = 0; i < dofs_per_cell; ++i)
@@ -534,7 +557,8 @@ namespace
               for (unsigned int a = 0; a < dim; ++a)
                 for (unsigned int b = 0; b < dim; ++b)
                   for (unsigned int l = 0; l < dim; ++l)
-                    AgradNj[a][b] += response.A[a][b][component[j]][l] * grad[j][l];
+                    AgradNj[a][b] +=
+                      response.A[a][b][component[j]][l] * grad[j][l];
               for (unsigned int i = 0; i < dofs_per_cell; ++i)
                 cell_matrix(i, j) += (AgradNj[component[i]] * grad[i]) * JxW;
             }
@@ -549,15 +573,20 @@ namespace
             const unsigned int index = cell->active_cell_index();
             fe_values.reinit(cell);
             for (unsigned int q = 0; q < n_q; ++q)
-              integrate(fe_values, q, fa_gauss[index * n_q + q], EnergyPart::distortional);
+              integrate(fe_values,
+                        q,
+                        fa_gauss[index * n_q + q],
+                        EnergyPart::distortional);
             fe_center.reinit(cell);
             integrate(fe_center, 0, fa_center[index], EnergyPart::volumetric);
             cell->get_dof_indices(dofs);
             if (want_tangent)
-              constraints.distribute_local_to_global(cell_matrix, cell_residual, dofs,
-                                                     matrix, residual);
+              constraints.distribute_local_to_global(
+                cell_matrix, cell_residual, dofs, matrix, residual);
             else
-              constraints.distribute_local_to_global(cell_residual, dofs, residual);
+              constraints.distribute_local_to_global(cell_residual,
+                                                     dofs,
+                                                     residual);
           }
       residual.compress(VectorOperation::add);
       if (want_tangent)
@@ -569,8 +598,9 @@ namespace
 
     /// F at every distortional and volumetric point, for the pointwise timings.
     void
-    collect_points(std::vector<Tensor<2, dim>> &Fs, std::vector<ActiveStrain<dim>> &fas,
-                   std::vector<EnergyPart> &parts)
+    collect_points(std::vector<Tensor<2, dim>>    &Fs,
+                   std::vector<ActiveStrain<dim>> &fas,
+                   std::vector<EnergyPart>        &parts)
     {
       const QGauss<dim> quadrature(2), center(1);
       FEValues<dim>     fv(mapping, fe, quadrature, update_gradients);
@@ -580,7 +610,8 @@ namespace
       auto              F_at = [&](FEValues<dim> &fev, unsigned q) {
         Tensor<2, dim> F = unit_symmetric_tensor<dim>();
         for (unsigned j = 0; j < dpc; ++j)
-          F[fe.system_to_component_index(j).first] += local_u(j) * fev.shape_grad(j, q);
+          F[fe.system_to_component_index(j).first] +=
+            local_u(j) * fev.shape_grad(j, q);
         return F;
       };
       for (const auto &cell : dof_handler.active_cell_iterators())
@@ -619,14 +650,20 @@ namespace
   struct NoMaterial
   {
     void
-    evaluate(const Tensor<2, dim> &, const Tensor<2, dim> &, const double, const EnergyPart,
-             const bool, Response<dim> &) const
+    evaluate(const Tensor<2, dim> &,
+             const Tensor<2, dim> &,
+             const double,
+             const EnergyPart,
+             const bool,
+             Response<dim> &) const
     {}
   };
 
   template <int dim>
   void
-  run(const std::vector<unsigned int> &rep, const Point<dim> &extent, const unsigned n_rep)
+  run(const std::vector<unsigned int> &rep,
+      const Point<dim>                &extent,
+      const unsigned                   n_rep)
   {
     Problem<dim> problem(rep, extent);
     std::string  mesh;
@@ -635,7 +672,8 @@ namespace
 
     ParameterHandler prm;
     fdas::MaterialModel::NeoHookean<dim>::declare_parameters(prm);
-    prm.parse_input_from_string("set Shear modulus = 1000\nset Volumetric penalty = 1e4\n");
+    prm.parse_input_from_string(
+      "set Shear modulus = 1000\nset Volumetric penalty = 1e4\n");
     fdas::MaterialModel::NeoHookean<dim> nh;
     nh.parse_parameters(prm);
     const Plugin<dim>     plugin{&nh};
@@ -648,15 +686,17 @@ namespace
     TrilinosWrappers::MPI::Vector  r_ad, r_seed;
     problem.assemble(plugin, true);
     A_ad.copy_from(problem.matrix);
-    r_ad             = problem.residual;
+    r_ad              = problem.residual;
     const double e_ad = problem.last_energy;
     problem.assemble(seed, true);
     A_seed.copy_from(problem.matrix);
     r_seed = problem.residual;
     problem.assemble(hand, true);
     const double e_hand = problem.last_energy;
-    auto rel = [&](TrilinosWrappers::SparseMatrix &A, TrilinosWrappers::MPI::Vector &r,
-                   double &dA, double &dr) {
+    auto         rel    = [&](TrilinosWrappers::SparseMatrix &A,
+                   TrilinosWrappers::MPI::Vector  &r,
+                   double                         &dA,
+                   double                         &dr) {
       TrilinosWrappers::SparseMatrix D;
       D.copy_from(A);
       D.add(-1., problem.matrix);
@@ -669,24 +709,33 @@ namespace
     rel(A_ad, r_ad, dA, dr);
     rel(A_seed, r_seed, dA_s, dr_s);
 
-    std::printf("\n=== %dD mesh %s: %u cells, %u dofs, %u quadrature points (%u + %u)\n", dim,
-                mesh.c_str(), problem.triangulation.n_active_cells(),
-                (unsigned)problem.dof_handler.n_dofs(),
-                problem.triangulation.n_active_cells() * ((1u << dim) + 1),
-                problem.triangulation.n_active_cells() * (1u << dim),
-                problem.triangulation.n_active_cells());
-    std::printf("check: plugin AD vs closed form: |dA|_F/|A|_F = %.3e  |dr|/|r| = %.3e  "
-                "energy rel diff = %.3e\n",
-                dA, dr, std::abs(e_ad - e_hand) / std::abs(e_hand));
-    std::printf("check: seed AD   vs closed form: |dA|_F/|A|_F = %.3e  |dr|/|r| = %.3e\n",
-                dA_s, dr_s);
+    std::printf(
+      "\n=== %dD mesh %s: %u cells, %u dofs, %u quadrature points (%u + %u)\n",
+      dim,
+      mesh.c_str(),
+      problem.triangulation.n_active_cells(),
+      (unsigned)problem.dof_handler.n_dofs(),
+      problem.triangulation.n_active_cells() * ((1u << dim) + 1),
+      problem.triangulation.n_active_cells() * (1u << dim),
+      problem.triangulation.n_active_cells());
+    std::printf(
+      "check: plugin AD vs closed form: |dA|_F/|A|_F = %.3e  |dr|/|r| = %.3e  "
+      "energy rel diff = %.3e\n",
+      dA,
+      dr,
+      std::abs(e_ad - e_hand) / std::abs(e_hand));
+    std::printf(
+      "check: seed AD   vs closed form: |dA|_F/|A|_F = %.3e  |dr|/|r| = %.3e\n",
+      dA_s,
+      dr_s);
 
     // ---- assembly timings, interleaved rounds, best of n_rep
-    double t_ad = 1e30, t_seed = 1e30, t_hand = 1e30, t_none = 1e30, t_ad_r = 1e30,
-           t_hand_r = 1e30;
+    double t_ad = 1e30, t_seed = 1e30, t_hand = 1e30, t_none = 1e30,
+           t_ad_r = 1e30, t_hand_r = 1e30;
     // enough rounds that each variant runs for about a second in total
     const double   t_probe = problem.assemble(hand, true);
-    const unsigned rounds  = std::max<unsigned>(n_rep, std::min(200., 0.25 / t_probe));
+    const unsigned rounds =
+      std::max<unsigned>(n_rep, std::min(200., 0.25 / t_probe));
     for (unsigned r = 0; r < rounds; ++r)
       {
         t_ad     = std::min(t_ad, problem.assemble(plugin, true));
@@ -696,22 +745,33 @@ namespace
         t_ad_r   = std::min(t_ad_r, problem.assemble(plugin, false));
         t_hand_r = std::min(t_hand_r, problem.assemble(hand, false));
       }
-    std::printf("assembly residual+tangent, best of %u [s]: plugin AD %.4f  seed AD %.4f  "
-                "closed form %.4f  loops only (no material) %.4f\n",
-                rounds, t_ad, t_seed, t_hand, t_none);
-    std::printf("assembly residual only,    best of %u [s]: plugin AD %.4f  closed form %.4f\n",
-                rounds, t_ad_r, t_hand_r);
-    std::printf("ratio AD/hand (residual+tangent): plugin %.3f  seed %.3f   (residual only: "
-                "plugin %.3f)\n",
-                t_ad / t_hand, t_seed / t_hand, t_ad_r / t_hand_r);
+    std::printf(
+      "assembly residual+tangent, best of %u [s]: plugin AD %.4f  seed AD %.4f  "
+      "closed form %.4f  loops only (no material) %.4f\n",
+      rounds,
+      t_ad,
+      t_seed,
+      t_hand,
+      t_none);
+    std::printf(
+      "assembly residual only,    best of %u [s]: plugin AD %.4f  closed form %.4f\n",
+      rounds,
+      t_ad_r,
+      t_hand_r);
+    std::printf(
+      "ratio AD/hand (residual+tangent): plugin %.3f  seed %.3f   (residual only: "
+      "plugin %.3f)\n",
+      t_ad / t_hand,
+      t_seed / t_hand,
+      t_ad_r / t_hand_r);
 
     // ---- material evaluation alone, per quadrature point
     std::vector<Tensor<2, dim>>    Fs;
     std::vector<ActiveStrain<dim>> fas;
     std::vector<EnergyPart>        parts;
     problem.collect_points(Fs, fas, parts);
-    const std::size_t n_pts = Fs.size();
-    volatile double   sink  = 0;
+    const std::size_t n_pts       = Fs.size();
+    volatile double   sink        = 0;
     auto              time_points = [&](auto &mat, const bool tangent) {
       double best = 1e30;
       for (unsigned r = 0; r < std::max(n_rep, 5u); ++r)
@@ -721,7 +781,12 @@ namespace
           const double  t0  = now();
           for (std::size_t p = 0; p < n_pts; ++p)
             {
-              mat.evaluate(Fs[p], fas[p].Fa_inverse, fas[p].det_Fa, parts[p], tangent, resp);
+              mat.evaluate(Fs[p],
+                           fas[p].Fa_inverse,
+                           fas[p].det_Fa,
+                           parts[p],
+                           tangent,
+                           resp);
               acc += resp.P[0][0] + resp.A[0][1][1][0];
             }
           best = std::min(best, now() - t0);
@@ -737,27 +802,54 @@ namespace
     const double m_hand_r = time_points(hand, false);
 #ifdef FDAS_BENCH_COPY_OF_LIBRARY_AD
     {
-      // benchmark-local copy of the current ad_material.h algorithm (Fe independent,
-      // double moduli), compiled with this translation unit's flags
+      // benchmark-local copy of the current ad_material.h algorithm (Fe
+      // independent, double moduli), compiled with this translation unit's
+      // flags
       using S1 = Sacado::Fad::SFad<double, dim * dim>;
       const FeAD<dim, S1, Sacado::Fad::SFad<S1, dim * dim>, true> copy;
       double                                                      t_copy = 1e30;
       for (unsigned r = 0; r < rounds; ++r)
         t_copy = std::min(t_copy, problem.assemble(copy, true));
-      std::printf("local copy of library AD, this TU's flags: assembly %.4f s, ratio to closed "
-                  "form %.3f; per point tangent %.1f ns\n",
-                  t_copy, t_copy / t_hand, time_points(copy, true));
+      std::printf(
+        "local copy of library AD, this TU's flags: assembly %.4f s, ratio to closed "
+        "form %.3f; per point tangent %.1f ns\n",
+        t_copy,
+        t_copy / t_hand,
+        time_points(copy, true));
     }
 #endif
-    std::printf("material per point [ns]: tangent: plugin AD %.1f  seed AD %.1f  closed form "
-                "%.1f | residual only: plugin AD %.1f  seed AD %.1f  closed form %.1f\n",
-                m_ad_t, m_seed_t, m_hand_t, m_ad_r, m_seed_r, m_hand_r);
-    std::printf("table: %dD | %s | %u | %u | %.4f | %.4f | %.4f | %.4f | %.3f | %.3f | %.4f | "
-                "%.4f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1e | %.1e\n",
-                dim, mesh.c_str(), problem.triangulation.n_active_cells(),
-                (unsigned)problem.dof_handler.n_dofs(), t_ad, t_seed, t_hand, t_none,
-                t_ad / t_hand, t_seed / t_hand, t_ad_r, t_hand_r, m_ad_t, m_seed_t, m_hand_t,
-                m_ad_r, m_seed_r, m_hand_r, dA, dr);
+    std::printf(
+      "material per point [ns]: tangent: plugin AD %.1f  seed AD %.1f  closed form "
+      "%.1f | residual only: plugin AD %.1f  seed AD %.1f  closed form %.1f\n",
+      m_ad_t,
+      m_seed_t,
+      m_hand_t,
+      m_ad_r,
+      m_seed_r,
+      m_hand_r);
+    std::printf(
+      "table: %dD | %s | %u | %u | %.4f | %.4f | %.4f | %.4f | %.3f | %.3f | %.4f | "
+      "%.4f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1e | %.1e\n",
+      dim,
+      mesh.c_str(),
+      problem.triangulation.n_active_cells(),
+      (unsigned)problem.dof_handler.n_dofs(),
+      t_ad,
+      t_seed,
+      t_hand,
+      t_none,
+      t_ad / t_hand,
+      t_seed / t_hand,
+      t_ad_r,
+      t_hand_r,
+      m_ad_t,
+      m_seed_t,
+      m_hand_t,
+      m_ad_r,
+      m_seed_r,
+      m_hand_r,
+      dA,
+      dr);
   }
 } // namespace
 
@@ -765,8 +857,8 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const unsigned n_rep = argc > 1 ? std::stoi(argv[1]) : 5;
-  const bool     large = !(argc > 2 && std::string(argv[2]) == "small");
+  const unsigned                   n_rep = argc > 1 ? std::stoi(argv[1]) : 5;
+  const bool large = !(argc > 2 && std::string(argv[2]) == "small");
   run<2>({160, 8}, Point<2>(1, 0.03), n_rep);
   if (large)
     run<2>({640, 32}, Point<2>(1, 0.03), n_rep);

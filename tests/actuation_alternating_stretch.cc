@@ -30,14 +30,18 @@ namespace
 
   // Compares lambda(s, zeta, t) with the expected closed form.
   void
-  expect(const StretchField<2> &f, const double s, const double zeta,
-         const double t, const double expected, const std::string &what)
+  expect(const StretchField<2> &f,
+         const double           s,
+         const double           zeta,
+         const double           t,
+         const double           expected,
+         const std::string     &what)
   {
     const double value = f.stretch(Point<2>(s, zeta), at(s, zeta), t);
-    deallog << what << ": s " << fmt(s) << " zeta/h " << fmt(zeta / h)
-            << " t " << fmt(t)
-            << " lambda " << fmt(value) << std::endl;
-    check(std::abs(value - expected) < 1e-14, what,
+    deallog << what << ": s " << fmt(s) << " zeta/h " << fmt(zeta / h) << " t "
+            << fmt(t) << " lambda " << fmt(value) << std::endl;
+    check(std::abs(value - expected) < 1e-14,
+          what,
           "expected " + fmt(expected, 12));
   }
 } // namespace
@@ -50,17 +54,19 @@ main(int argc, char **argv)
   const std::string common = "set Amplitude = 0.2\nset Period = 2\n"
                              "set Passive head fraction = 0.1\n"
                              "set Active length = 0.4\n";
-  const double      e3 = std::exp(-3.); // distance h with d0 = h/3
+  const double      e3     = std::exp(-3.); // distance h with d0 = h/3
 
   {
     deallog << "constant, alternating (Eq. 18)" << std::endl;
-    const auto f = make_plugin<StretchField<2>>(
-      "alternating surfaces", common + "set Profile = constant");
+    const auto f =
+      make_plugin<StretchField<2>>("alternating surfaces",
+                                   common + "set Profile = constant");
     expect(*f, 0.05, h, 0.5, 1, "passive head");
     expect(*f, 0.6, h, 0.5, 1, "passive tail beyond 0.1 + delta");
     expect(*f, 0.3, h, 0.5, 0.8, "top surface, first half");
     expect(*f, 0.3, 0, 0.5, 1 - 0.2 * e3, "bottom surface, first half");
-    expect(*f, 0.3, h / 2, 0.5, 1 - 0.2 * std::exp(-1.5), "mid-plane, first half");
+    expect(
+      *f, 0.3, h / 2, 0.5, 1 - 0.2 * std::exp(-1.5), "mid-plane, first half");
     expect(*f, 0.3, 0, 1.5, 0.8, "bottom surface, second half");
     expect(*f, 0.3, h, 1.5, 1 - 0.2 * e3, "top surface, second half");
     expect(*f, 0.3, h, 0.999999, 0.8, "top just before T/2");
@@ -73,8 +79,9 @@ main(int argc, char **argv)
   {
     deallog << "sinusoidal, alternating (Eq. 19, contraction reading)"
             << std::endl;
-    const auto f = make_plugin<StretchField<2>>(
-      "alternating surfaces", common + "set Profile = sinusoidal");
+    const auto f =
+      make_plugin<StretchField<2>>("alternating surfaces",
+                                   common + "set Profile = sinusoidal");
     expect(*f, 0.3, h, 0.5, 0.8, "top at T/4");
     expect(*f, 0.3, h, 0.25, 1 - 0.2 * std::sqrt(0.5), "top at T/8");
     expect(*f, 0.3, 0, 1.5, 0.8, "bottom at 3T/4 (contracts, no expansion)");
@@ -107,7 +114,8 @@ main(int argc, char **argv)
     const auto sin_top = make_plugin<StretchField<2>>(
       "alternating surfaces",
       common + "set Profile = sinusoidal\nset Surfaces = top");
-    expect(*sin_top, 0.3, h, 1.5, 0.8, "top sinusoidal: |sin| in the second half");
+    expect(
+      *sin_top, 0.3, h, 1.5, 0.8, "top sinusoidal: |sin| in the second half");
   }
 
   {
@@ -118,7 +126,11 @@ main(int argc, char **argv)
                "set Decay length = 0.02");
     expect(*f, 0.3, h, 0.5, 1, "before switch-on");
     expect(*f, 0.3, h, 1.5, 0.8, "top in the first half after switch-on");
-    expect(*f, 0.3, h, 2.5, 1 - 0.2 * std::exp(-h / 0.02),
+    expect(*f,
+           0.3,
+           h,
+           2.5,
+           1 - 0.2 * std::exp(-h / 0.02),
            "bottom phase after switch-on, d0 = 0.02");
   }
 
@@ -127,9 +139,8 @@ main(int argc, char **argv)
     for (const std::string bad :
          {"set Amplitude = 1", "set Period = 0", "set Decay length = 0"})
       {
-        const std::string m = expect_exception<fdas::InputError>([&] {
-          make_plugin<StretchField<2>>("alternating surfaces", bad);
-        });
+        const std::string m = expect_exception<fdas::InputError>(
+          [&] { make_plugin<StretchField<2>>("alternating surfaces", bad); });
         deallog << m << std::endl;
         check(m.find("Solid/Actuation/Stretch fields/alternating surfaces/") !=
                 std::string::npos,

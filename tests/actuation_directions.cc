@@ -16,16 +16,20 @@ namespace
 {
   template <int dim>
   bool
-  close(const Tensor<1, dim> &a, const Tensor<1, dim> &b, const double tol = 1e-12)
+  close(const Tensor<1, dim> &a,
+        const Tensor<1, dim> &b,
+        const double          tol = 1e-12)
   {
     return (a - b).norm() < tol;
   }
 
   template <int dim>
   void
-  expect(const DirectionField<dim> &f, const Point<dim> &X,
-         const BodyCoordinates<dim> &body, const Tensor<1, dim> &expected,
-         const std::string &what)
+  expect(const DirectionField<dim>  &f,
+         const Point<dim>           &X,
+         const BodyCoordinates<dim> &body,
+         const Tensor<1, dim>       &expected,
+         const std::string          &what)
   {
     const Tensor<1, dim> a = f.direction(X, body);
     deallog << what << ": " << fmt(a) << std::endl;
@@ -36,9 +40,11 @@ namespace
   sphere_body(const double theta, const double phi)
   {
     BodyCoordinates<3> b;
-    b.normal  = Tensor<1, 3>({std::sin(theta) * std::cos(phi), std::cos(theta),
+    b.normal  = Tensor<1, 3>({std::sin(theta) * std::cos(phi),
+                              std::cos(theta),
                               std::sin(theta) * std::sin(phi)});
-    b.tangent = Tensor<1, 3>({std::cos(theta) * std::cos(phi), -std::sin(theta),
+    b.tangent = Tensor<1, 3>({std::cos(theta) * std::cos(phi),
+                              -std::sin(theta),
                               std::cos(theta) * std::sin(phi)});
     return b;
   }
@@ -60,7 +66,10 @@ main(int argc, char **argv)
     const auto diag =
       make_plugin<DirectionField<3>>("fixed",
                                      "set Specify by = angle\nset Angle = 45");
-    expect(*diag, X, plate, Tensor<1, 3>({M_SQRT1_2, 0, M_SQRT1_2}),
+    expect(*diag,
+           X,
+           plate,
+           Tensor<1, 3>({M_SQRT1_2, 0, M_SQRT1_2}),
            "3D angle 45: diagonal (1,0,1)/sqrt2");
     const auto horiz =
       make_plugin<DirectionField<3>>("fixed", "set Specify by = angle");
@@ -68,11 +77,15 @@ main(int argc, char **argv)
     const auto a2 =
       make_plugin<DirectionField<2>>("fixed",
                                      "set Specify by = angle\nset Angle = 30");
-    expect(*a2, Point<2>(1, 2), BodyCoordinates<2>(),
-           Tensor<1, 2>({std::sqrt(3.) / 2, 0.5}), "2D angle 30 from e_x");
-    const auto v = make_plugin<DirectionField<3>>("fixed",
-                                                  "set Direction = 3, 0, 4");
-    expect(*v, X, plate, Tensor<1, 3>({0.6, 0, 0.8}), "vector (3,0,4) normalized");
+    expect(*a2,
+           Point<2>(1, 2),
+           BodyCoordinates<2>(),
+           Tensor<1, 2>({std::sqrt(3.) / 2, 0.5}),
+           "2D angle 30 from e_x");
+    const auto v =
+      make_plugin<DirectionField<3>>("fixed", "set Direction = 3, 0, 4");
+    expect(
+      *v, X, plate, Tensor<1, 3>({0.6, 0, 0.8}), "vector (3,0,4) normalized");
   }
 
   {
@@ -80,41 +93,59 @@ main(int argc, char **argv)
     const auto radial    = make_plugin<DirectionField<3>>("radial", "");
     const auto azimuthal = make_plugin<DirectionField<3>>("azimuthal", "");
     expect(*radial, X, plate, Tensor<1, 3>({0.6, 0, 0.8}), "radial on a plate");
-    expect(*radial, X, no_frame, Tensor<1, 3>({0.6, 0, 0.8}),
+    expect(*radial,
+           X,
+           no_frame,
+           Tensor<1, 3>({0.6, 0, 0.8}),
            "radial without body frame");
-    expect(*azimuthal, X, plate, Tensor<1, 3>({0.8, 0, -0.6}),
+    expect(*azimuthal,
+           X,
+           plate,
+           Tensor<1, 3>({0.8, 0, -0.6}),
            "azimuthal = e_y x radial");
     // Unit length, orthogonality to each other and to the axis, many points.
     bool ok = true;
     for (unsigned int i = 0; i < 50; ++i)
       {
-        const Point<3> Y(std::cos(1.3 * i) * (0.1 + 0.01 * i), 0.02 * i,
+        const Point<3> Y(std::cos(1.3 * i) * (0.1 + 0.01 * i),
+                         0.02 * i,
                          std::sin(0.7 * i + 1) * 0.4);
-        const auto r = radial->direction(Y, plate);
-        const auto a = azimuthal->direction(Y, plate);
-        ok &= std::abs(r.norm() - 1) < 1e-14 && std::abs(a.norm() - 1) < 1e-14 &&
-              std::abs(r * a) < 1e-14 && std::abs(r[1]) < 1e-14 &&
-              std::abs(a[1]) < 1e-14;
+        const auto     r = radial->direction(Y, plate);
+        const auto     a = azimuthal->direction(Y, plate);
+        ok &= std::abs(r.norm() - 1) < 1e-14 &&
+              std::abs(a.norm() - 1) < 1e-14 && std::abs(r * a) < 1e-14 &&
+              std::abs(r[1]) < 1e-14 && std::abs(a[1]) < 1e-14;
       }
     check(ok, "unit, radial . azimuthal = 0, both perpendicular to the axis");
 
     // On a sphere about the axis, with the surface normal: radial becomes the
     // meridional tangent, azimuthal stays horizontal and tangent.
-    const double theta = M_PI / 3, phi = M_PI / 6, R = 0.5;
-    const auto   body  = sphere_body(theta, phi);
-    const Point<3> S(R * std::sin(theta) * std::cos(phi), R * std::cos(theta),
+    const double   theta = M_PI / 3, phi = M_PI / 6, R = 0.5;
+    const auto     body = sphere_body(theta, phi);
+    const Point<3> S(R * std::sin(theta) * std::cos(phi),
+                     R * std::cos(theta),
                      R * std::sin(theta) * std::sin(phi));
-    expect(*radial, S, body, body.tangent,
+    expect(*radial,
+           S,
+           body,
+           body.tangent,
            "radial projected onto a sphere = meridional tangent");
-    expect(*azimuthal, S, body,
+    expect(*azimuthal,
+           S,
+           body,
            Tensor<1, 3>({std::sin(phi), 0, -std::cos(phi)}),
            "azimuthal on a sphere = parallel circle direction");
     // Rim of a half sphere: the radius is normal to the surface.
-    const auto rim = sphere_body(M_PI / 2, phi);
+    const auto     rim = sphere_body(M_PI / 2, phi);
     const Point<3> Srim(R * std::cos(phi), 0, R * std::sin(phi));
-    expect(*radial, Srim, rim, Tensor<1, 3>({0, -1, 0}),
+    expect(*radial,
+           Srim,
+           rim,
+           Tensor<1, 3>({0, -1, 0}),
            "radial at the rim of a half sphere = meridional tangent");
-    expect(*azimuthal, Srim, rim,
+    expect(*azimuthal,
+           Srim,
+           rim,
            Tensor<1, 3>({std::sin(phi), 0, -std::cos(phi)}),
            "azimuthal at the rim of a half sphere");
     // On the axis: undefined, some unit vector perpendicular to the axis.
@@ -132,41 +163,58 @@ main(int argc, char **argv)
     deallog << "tilted axis through (1,0,0) along (1,1,0)" << std::endl;
     const std::string axis =
       "set Axis point = 1, 0, 0\nset Axis direction = 1, 1, 0";
-    const auto     radial    = make_plugin<DirectionField<3>>("radial", axis);
-    const auto     azimuthal = make_plugin<DirectionField<3>>("azimuthal", axis);
-    const Point<3> Y = Point<3>(1, 0, 0) + Tensor<1, 3>({0, 0, 2}) +
+    const auto radial    = make_plugin<DirectionField<3>>("radial", axis);
+    const auto azimuthal = make_plugin<DirectionField<3>>("azimuthal", axis);
+    const Point<3> Y     = Point<3>(1, 0, 0) + Tensor<1, 3>({0, 0, 2}) +
                        3 * Tensor<1, 3>({M_SQRT1_2, M_SQRT1_2, 0});
     expect(*radial, Y, no_frame, Tensor<1, 3>({0, 0, 1}), "radial");
-    expect(*azimuthal, Y, no_frame, Tensor<1, 3>({M_SQRT1_2, -M_SQRT1_2, 0}),
+    expect(*azimuthal,
+           Y,
+           no_frame,
+           Tensor<1, 3>({M_SQRT1_2, -M_SQRT1_2, 0}),
            "azimuthal = axis x radial");
   }
 
   {
     deallog << "2D about the point (1, 1)" << std::endl;
-    const std::string  c = "set Axis point = 1, 1\nset Project onto body surface = false";
+    const std::string c =
+      "set Axis point = 1, 1\nset Project onto body surface = false";
     BodyCoordinates<2> beam;
     beam.tangent[0] = 1;
     beam.normal[1]  = 1;
-    const auto r  = make_plugin<DirectionField<2>>("radial", c);
-    const auto a  = make_plugin<DirectionField<2>>("azimuthal", c);
-    const auto rp = make_plugin<DirectionField<2>>("radial", "set Axis point = 1, 1");
+    const auto r    = make_plugin<DirectionField<2>>("radial", c);
+    const auto a    = make_plugin<DirectionField<2>>("azimuthal", c);
+    const auto rp =
+      make_plugin<DirectionField<2>>("radial", "set Axis point = 1, 1");
     expect(*r, Point<2>(4, 5), beam, Tensor<1, 2>({0.6, 0.8}), "2D radial");
-    expect(*a, Point<2>(4, 5), beam, Tensor<1, 2>({-0.8, 0.6}),
+    expect(*a,
+           Point<2>(4, 5),
+           beam,
+           Tensor<1, 2>({-0.8, 0.6}),
            "2D azimuthal = radial rotated by 90 degrees");
-    expect(*rp, Point<2>(4, 5), beam, Tensor<1, 2>({1, 0}),
+    expect(*rp,
+           Point<2>(4, 5),
+           beam,
+           Tensor<1, 2>({1, 0}),
            "2D radial projected onto the beam's tangent");
   }
 
   {
     deallog << "expression" << std::endl;
-    const auto e1 = make_plugin<DirectionField<3>>(
-      "expression", "set Function expression = x; y; 0");
-    expect(*e1, Point<3>(3, 4, 7), no_frame, Tensor<1, 3>({0.6, 0.8, 0}),
+    const auto e1 =
+      make_plugin<DirectionField<3>>("expression",
+                                     "set Function expression = x; y; 0");
+    expect(*e1,
+           Point<3>(3, 4, 7),
+           no_frame,
+           Tensor<1, 3>({0.6, 0.8, 0}),
            "(x, y, 0) normalized");
     const auto e2 = make_plugin<DirectionField<3>>(
       "expression",
       "set Function expression = a*x; 0; cos(pi*z)\nset Function constants = a=2");
-    expect(*e2, Point<3>(1, 0, 0), no_frame,
+    expect(*e2,
+           Point<3>(1, 0, 0),
+           no_frame,
            Tensor<1, 3>({2 / std::sqrt(5.), 0, 1 / std::sqrt(5.)}),
            "constants and pi");
     const std::string m = expect_exception<std::runtime_error>(

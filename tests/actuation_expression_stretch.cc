@@ -3,10 +3,10 @@
 // call order), runtime errors for lambda <= 0, InputErrors for bad syntax.
 #include <fdas/actuation/stretch_field.h>
 
+#include <thread>
+
 #include "plugin_test_tools.h"
 #include "tests.h"
-
-#include <thread>
 
 using namespace dealii;
 using fdas::Actuation::StretchField;
@@ -14,8 +14,8 @@ using fdas::Actuation::StretchField;
 int
 main(int argc, char **argv)
 {
-  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  InitLog                          log;
+  Utilities::MPI::MPI_InitFinalize         mpi(argc, argv, 1);
+  InitLog                                  log;
   const fdas::Geometry::BodyCoordinates<2> b2;
   const fdas::Geometry::BodyCoordinates<3> b3;
 
@@ -38,7 +38,7 @@ main(int argc, char **argv)
     for (unsigned int i = 0; i < 20000; ++i)
       ok &= std::abs(f->stretch(Point<2>(0.5, 0.3), b2, t) - expected) < 1e-15;
   };
-  bool ok1 = false, ok2 = false;
+  bool        ok1 = false, ok2 = false;
   std::thread t1(worker, 0.5, v1, std::ref(ok1));
   std::thread t2(worker, 0.25, v2, std::ref(ok2));
   t1.join();
@@ -47,7 +47,8 @@ main(int argc, char **argv)
   check(threads_ok, "concurrent evaluation at different times");
 
   const auto g = make_plugin<StretchField<3>>(
-    "expression", "set Function expression = 1 - 0.2*exp(-(0.03-y)/0.01)*(z>0.1)");
+    "expression",
+    "set Function expression = 1 - 0.2*exp(-(0.03-y)/0.01)*(z>0.1)");
   const double w1 = g->stretch(Point<3>(0.3, 0.03, 0.2), b3, 0);
   const double w2 = g->stretch(Point<3>(0.3, 0.03, 0.05), b3, 0);
   deallog << "3D: " << fmt(w1) << " " << fmt(w2) << std::endl;
@@ -59,8 +60,9 @@ main(int argc, char **argv)
           none2->stretch(Point<2>(1, 2), b2, 0) == 1,
         "none: lambda = 1");
 
-  const auto bad = make_plugin<StretchField<2>>("expression",
-                                                "set Function expression = 1 - t");
+  const auto bad =
+    make_plugin<StretchField<2>>("expression",
+                                 "set Function expression = 1 - t");
   const std::string m = expect_exception<std::runtime_error>(
     [&] { bad->stretch(Point<2>(0.25, 0.5), b2, 2); });
   deallog << m << std::endl;

@@ -47,16 +47,18 @@ end
     const std::string file = "bad_input_case.prm";
     std::ofstream(file) << prm_text;
     std::ostringstream out, err;
-    const int code = fdas::run_command_line({file}, out, err);
-    const std::string message = err.str();
+    const int          code    = fdas::run_command_line({file}, out, err);
+    const std::string  message = err.str();
     const auto n_lines = std::count(message.begin(), message.end(), '\n');
     dealii::deallog << name << ": exit " << code << ", " << n_lines
                     << " line(s): " << message;
     check(code == 1, name + ": exit code 1", std::to_string(code));
     check(n_lines == 1, name + ": one line", message);
     check(message.find(must_contain) != std::string::npos,
-          name + ": message names '" + must_contain + "'", message);
-    check(!std::filesystem::exists("bad-input-output"), name + ": no output written");
+          name + ": message names '" + must_contain + "'",
+          message);
+    check(!std::filesystem::exists("bad-input-output"),
+          name + ": no output written");
   }
 } // namespace
 
@@ -66,69 +68,85 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   InitLog                                  log;
 
-  expect_input_error("unknown parameter", base_2d + "set Time stepp = 0.1\n" + box_2d,
+  expect_input_error("unknown parameter",
+                     base_2d + "set Time stepp = 0.1\n" + box_2d,
                      "Time stepp");
   expect_input_error("value out of range",
-                     base_2d + "subsection Physics\n set Froude number = -1\nend\n" + box_2d,
+                     base_2d +
+                       "subsection Physics\n set Froude number = -1\nend\n" +
+                       box_2d,
                      "Froude number");
   expect_input_error("negative time step",
-                     "set Dimension = 2\nset Time step = -1\n" + box_2d, "Time step");
-  expect_input_error("unknown plugin name",
-                     base_2d + "subsection Solid\n subsection Geometry\n  set Model name = "
-                               "sphere\n end\nend\n",
-                     "sphere");
-  expect_input_error("missing mesh file",
-                     base_2d + "subsection Solid\n subsection Geometry\n  set Model name = mesh "
-                               "file\n  subsection mesh file\n   set File name = no_such.msh\n"
-                               "  end\n end\nend\n",
-                     "File name");
-  expect_input_error("zero length",
-                     base_2d + "subsection Solid\n subsection Geometry\n  subsection box\n"
-                               "   set Length = 0\n  end\n end\nend\n",
-                     "Length");
-  expect_input_error("zero shear modulus",
-                     base_2d + box_2d +
-                       "subsection Solid\n subsection Material model\n  subsection "
-                       "neo-Hookean\n   set Shear modulus = 0\n  end\n end\nend\n",
-                     "Shear modulus");
-  expect_input_error("contradictory supports",
-                     base_2d + box_2d +
-                       "subsection Solid\n set Clamped boundary ids = 0\n set Pin rigid "
-                       "body modes = true\nend\n",
-                     "Pin rigid body modes");
+                     "set Dimension = 2\nset Time step = -1\n" + box_2d,
+                     "Time step");
+  expect_input_error(
+    "unknown plugin name",
+    base_2d + "subsection Solid\n subsection Geometry\n  set Model name = "
+              "sphere\n end\nend\n",
+    "sphere");
+  expect_input_error(
+    "missing mesh file",
+    base_2d + "subsection Solid\n subsection Geometry\n  set Model name = mesh "
+              "file\n  subsection mesh file\n   set File name = no_such.msh\n"
+              "  end\n end\nend\n",
+    "File name");
+  expect_input_error(
+    "zero length",
+    base_2d + "subsection Solid\n subsection Geometry\n  subsection box\n"
+              "   set Length = 0\n  end\n end\nend\n",
+    "Length");
+  expect_input_error(
+    "zero shear modulus",
+    base_2d + box_2d +
+      "subsection Solid\n subsection Material model\n  subsection "
+      "neo-Hookean\n   set Shear modulus = 0\n  end\n end\nend\n",
+    "Shear modulus");
+  expect_input_error(
+    "contradictory supports",
+    base_2d + box_2d +
+      "subsection Solid\n set Clamped boundary ids = 0\n set Pin rigid "
+      "body modes = true\nend\n",
+    "Pin rigid body modes");
   expect_input_error("clamped id not on the mesh",
-                     base_2d + box_2d + "subsection Solid\n set Clamped boundary ids = 7\nend\n",
+                     base_2d + box_2d +
+                       "subsection Solid\n set Clamped boundary ids = 7\nend\n",
                      "Clamped boundary ids");
-  expect_input_error("probe outside the body",
-                     base_2d + box_2d +
-                       "subsection Postprocess\n set List of postprocessors = point values\n"
-                       " subsection point values\n  set Points = A: 2, 0.05\n end\nend\n",
-                     "Points");
-  expect_input_error("disk in 2D",
-                     base_2d + "subsection Solid\n subsection Geometry\n  set Model name = "
-                               "disk\n end\nend\n",
-                     "disk");
-  expect_input_error("Poisson ratio 0.5",
-                     base_2d + box_2d +
-                       "subsection Solid\n subsection Material model\n  set Model name = St "
-                       "Venant-Kirchhoff\n  subsection St Venant-Kirchhoff\n   set Poisson "
-                       "ratio = 0.5\n  end\n end\nend\n",
-                     "Poisson ratio");
-  expect_input_error("material id without parameters",
-                     base_2d + box_2d +
-                       "subsection Solid\n set Material id function = if(x < 0.5, 0, 2)\n"
-                       " subsection Material model\n  subsection neo-Hookean\n   set Shear "
-                       "modulus = 100, 200\n  end\n end\nend\n",
-                     "Shear modulus");
-  expect_input_error("reserved output directory name",
-                     "set Dimension = 2\nsubsection Output\n set Directory = output\nend\n" +
-                       box_2d,
-                     "Directory");
+  expect_input_error(
+    "probe outside the body",
+    base_2d + box_2d +
+      "subsection Postprocess\n set List of postprocessors = point values\n"
+      " subsection point values\n  set Points = A: 2, 0.05\n end\nend\n",
+    "Points");
+  expect_input_error(
+    "disk in 2D",
+    base_2d + "subsection Solid\n subsection Geometry\n  set Model name = "
+              "disk\n end\nend\n",
+    "disk");
+  expect_input_error(
+    "Poisson ratio 0.5",
+    base_2d + box_2d +
+      "subsection Solid\n subsection Material model\n  set Model name = St "
+      "Venant-Kirchhoff\n  subsection St Venant-Kirchhoff\n   set Poisson "
+      "ratio = 0.5\n  end\n end\nend\n",
+    "Poisson ratio");
+  expect_input_error(
+    "material id without parameters",
+    base_2d + box_2d +
+      "subsection Solid\n set Material id function = if(x < 0.5, 0, 2)\n"
+      " subsection Material model\n  subsection neo-Hookean\n   set Shear "
+      "modulus = 100, 200\n  end\n end\nend\n",
+    "Shear modulus");
+  expect_input_error(
+    "reserved output directory name",
+    "set Dimension = 2\nsubsection Output\n set Directory = output\nend\n" +
+      box_2d,
+    "Directory");
 
   {
     std::ostringstream out, err;
     const int code = fdas::run_command_line({"no_such_scene.prm"}, out, err);
-    dealii::deallog << "missing parameter file: exit " << code << ": " << err.str();
+    dealii::deallog << "missing parameter file: exit " << code << ": "
+                    << err.str();
     check(code == 1 && err.str().find("no_such_scene.prm") != std::string::npos,
           "missing parameter file");
   }

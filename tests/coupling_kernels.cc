@@ -11,9 +11,9 @@
 #include <fdas/coupling/kernel_interpolation.h>
 #include <fdas/fluid/grid.h>
 
-#include "../tests/tests.h"
-
 #include <random>
+
+#include "../tests/tests.h"
 
 using namespace dealii;
 using namespace fdas;
@@ -26,7 +26,7 @@ namespace
   void
   check_1d(const std::string &name)
   {
-    auto   k = PluginRegistry<Coupling::DeltaKernel<2>>::create(name, "test");
+    auto   k  = PluginRegistry<Coupling::DeltaKernel<2>>::create(name, "test");
     double e0 = 0, e1 = 0, e2 = 0, m2 = -1, e_sq = 0;
     bool   vanishes = true;
     for (unsigned int i = 0; i < 50; ++i)
@@ -59,11 +59,13 @@ namespace
     check(e0 < 1e-14, name + " sum of weights = 1 for 50 random shifts");
     check(e1 < 1e-14, name + " first moment = 0 for 50 random shifts");
     if (name == "smoothed 2-point")
-      check(e2 < 1e-14 && std::abs(m2 - 0.25) < 1e-14, name + " second moment constant 1/4");
+      check(e2 < 1e-14 && std::abs(m2 - 0.25) < 1e-14,
+            name + " second moment constant 1/4");
     if (name == "Peskin 4-point")
       {
         const double a = (2 - std::sqrt(2.0)) / 8, b = (2 + std::sqrt(2.0)) / 8;
-        check(std::abs(k->phi(1.5) - a) < 1e-15 && std::abs(k->phi(0.5) - b) < 1e-15,
+        check(std::abs(k->phi(1.5) - a) < 1e-15 &&
+                std::abs(k->phi(0.5) - b) < 1e-15,
               name + " weights {a, b, b, a} at r = 1/2");
         check(e_sq < 1e-14, name + " sum of phi^2 = 3/8 for 50 random shifts");
       }
@@ -82,7 +84,8 @@ namespace
     std::array<bool, dim> periodic;
     periodic.fill(face_lattice_periodic);
     // Periodic: velocity component 0 on its faces; non-periodic: cell centres.
-    const Fluid::Lattice<dim> L = grid.lattice(face_lattice_periodic ? 0 : dim, periodic);
+    const Fluid::Lattice<dim> L =
+      grid.lattice(face_lattice_periodic ? 0 : dim, periodic);
 
     std::vector<Point<dim>> markers(40);
     std::vector<double>     JxW(markers.size()), F(markers.size());
@@ -104,13 +107,15 @@ namespace
         std::array<int, dim> l;
         std::size_t          r = i;
         for (unsigned int a = 0; a < dim; ++a)
-          l[a] = int(r % L.n_stored[a]) - int(L.n_ghost) + L.first_index[a], r /= L.n_stored[a];
+          l[a] = int(r % L.n_stored[a]) - int(L.n_ghost) + L.first_index[a],
+          r /= L.n_stored[a];
         const Point<dim> x = L.position(l);
         one[i]             = 1;
         lin[i]             = 0.5;
         for (unsigned int a = 0; a < dim; ++a)
           lin[i] += (0.7 + 0.3 * a) * x[a];
-        // A field of the position only: the same on every rank (no draws from rng).
+        // A field of the position only: the same on every rank (no draws from
+        // rng).
         double hsh = 0.3;
         for (unsigned int a = 0; a < dim; ++a)
           hsh += (a == 0 ? 12.9898 : a == 1 ? 78.233 : 37.719) * l[a];
@@ -143,7 +148,8 @@ namespace
     lhs = Utilities::MPI::sum(lhs, MPI_COMM_WORLD);
     for (std::size_t m = 0; m < markers.size(); ++m)
       rhs += F[m] * v[m] * JxW[m];
-    // Spreading conserves the total force (sum of weights 1), no loss across periodic faces.
+    // Spreading conserves the total force (sum of weights 1), no loss across
+    // periodic faces.
     double total_grid = 0, total_markers = 0;
     for (std::size_t i = 0; i < L.size(); ++i)
       total_grid += f[i] * std::pow(L.h, dim);
@@ -151,14 +157,17 @@ namespace
     for (std::size_t m = 0; m < markers.size(); ++m)
       total_markers += F[m] * JxW[m];
 
-    const std::string what = name + " " + std::to_string(dim) + "D " +
-                             (face_lattice_periodic ? "periodic face lattice" : "cell lattice");
+    const std::string what =
+      name + " " + std::to_string(dim) + "D " +
+      (face_lattice_periodic ? "periodic face lattice" : "cell lattice");
     check(e_one < 1e-14, what + ": constant field interpolated exactly");
     if (!face_lattice_periodic)
       check(e_lin < 1e-13, what + ": linear field interpolated exactly");
     check(std::abs(lhs - rhs) < 1e-14 * (std::abs(lhs) + 1e-3),
-          what + ": <spread F, u>_grid = <F, interpolate u>_markers", std::to_string(lhs - rhs));
-    check(std::abs(total_grid - total_markers) < 1e-14, what + ": total force conserved by spreading");
+          what + ": <spread F, u>_grid = <F, interpolate u>_markers",
+          std::to_string(lhs - rhs));
+    check(std::abs(total_grid - total_markers) < 1e-14,
+          what + ": total force conserved by spreading");
   }
 } // namespace
 
@@ -167,8 +176,11 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   InitLog                          log;
-  deallog << "registered kernels: " << PluginRegistry<Coupling::DeltaKernel<2>>::pattern_string() << std::endl;
-  for (const std::string name : {"linear hat", "smoothed 2-point", "Peskin 4-point"})
+  deallog << "registered kernels: "
+          << PluginRegistry<Coupling::DeltaKernel<2>>::pattern_string()
+          << std::endl;
+  for (const std::string name :
+       {"linear hat", "smoothed 2-point", "Peskin 4-point"})
     {
       check_1d(name);
       for (const bool periodic : {true, false})

@@ -11,7 +11,8 @@ using namespace dealii;
 
 namespace
 {
-  const std::string tg_start = "subsection Fluid\n set FFTW planning = estimate\n";
+  const std::string tg_start =
+    "subsection Fluid\n set FFTW planning = estimate\n";
 
   template <class Error>
   void
@@ -41,40 +42,51 @@ main(int argc, char **argv)
   InitLog                          log;
 
   expect<fdas::InputError>("box side not a multiple of h", [] {
-    make_solver<2>(tg_start + " subsection Grid\n  set Box size = 1, 0.3\n  set Cells along x = 8\n end\nend\n");
+    make_solver<2>(
+      tg_start +
+      " subsection Grid\n  set Box size = 1, 0.3\n  set Cells along x = 8\n end\nend\n");
   });
   expect<fdas::InputError>("periodic face paired with a wall", [] {
-    make_solver<2>(tg_start + " subsection Boundary y+\n  set Type = velocity\n end\nend\n");
+    make_solver<2>(
+      tg_start + " subsection Boundary y+\n  set Type = velocity\n end\nend\n");
   });
   expect<fdas::InputError>("closed box with net inflow", [] {
     std::string t = tg_start;
     for (const std::string f : {"x-", "x+", "y-", "y+"})
-      t += " subsection Boundary " + f + "\n  set Type = velocity\n  set Velocity = " + (f == "x-" ? "1; 0" : "0; 0") +
-           "\n end\n";
+      t += " subsection Boundary " + f +
+           "\n  set Type = velocity\n  set Velocity = " +
+           (f == "x-" ? "1; 0" : "0; 0") + "\n end\n";
     make_solver<2>(t + "end\n");
   });
   expect<fdas::InputError>("target CFL above the stability bound", [] {
-    make_solver<2>(tg_start + " set CFL number = 0.9\n set Maximum CFL = 0.6\nend\n");
+    make_solver<2>(tg_start +
+                   " set CFL number = 0.9\n set Maximum CFL = 0.6\nend\n");
   });
   expect<fdas::InputError>("unparsable boundary expression", [] {
-    make_solver<2>(tg_start + " subsection Boundary y-\n  set Type = velocity\n  set Velocity = sin(; 0\n end\n"
-                              " subsection Boundary y+\n  set Type = velocity\n end\nend\n");
+    make_solver<2>(
+      tg_start +
+      " subsection Boundary y-\n  set Type = velocity\n  set Velocity = sin(; 0\n end\n"
+      " subsection Boundary y+\n  set Type = velocity\n end\nend\n");
   });
   expect<fdas::InputError>("unknown delta kernel", [] {
     fdas::Coupling::KernelInterpolation<2> k;
     k.select_kernel("Peskin 6-point");
   });
   expect<fdas::NumericalError>("time step above the stability bound", [] {
-    auto s = make_solver<2>(tg_start + " set Time step = 0.5\n subsection Grid\n  set Box size = 6.25, 6.25\n"
-                                       "  set Cells along x = 32\n end\nend\n");
+    auto s = make_solver<2>(
+      tg_start +
+      " set Time step = 0.5\n subsection Grid\n  set Box size = 6.25, 6.25\n"
+      "  set Cells along x = 32\n end\nend\n");
     LambdaFunction<2> u0([](const Point<2> &x, unsigned int c, double) {
-      return c == 0 ? -std::cos(x[0]) * std::sin(x[1]) : std::sin(x[0]) * std::cos(x[1]);
+      return c == 0 ? -std::cos(x[0]) * std::sin(x[1]) :
+                      std::sin(x[0]) * std::cos(x[1]);
     });
     s->set_initial_velocity(u0);
     s->step();
   });
   expect<fdas::NumericalError>("NaN in the velocity", [] {
-    auto s = make_solver<2>(tg_start + " subsection Grid\n  set Cells along x = 8\n end\nend\n");
+    auto s = make_solver<2>(
+      tg_start + " subsection Grid\n  set Cells along x = 8\n end\nend\n");
     s->velocity(1)[s->lattice(1).index({{3, 4}})] = std::nan("");
     s->step();
   });

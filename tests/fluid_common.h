@@ -11,8 +11,8 @@
 
 #include <functional>
 #include <iomanip>
-#include <sstream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 /// A vector-valued Function from f(point, component, time).
@@ -20,8 +20,11 @@ template <int dim>
 class LambdaFunction : public dealii::Function<dim>
 {
 public:
-  using F = std::function<double(const dealii::Point<dim> &, unsigned int, double)>;
-  LambdaFunction(const F &f, const unsigned int n_components = dim, const double time = 0)
+  using F =
+    std::function<double(const dealii::Point<dim> &, unsigned int, double)>;
+  LambdaFunction(const F           &f,
+                 const unsigned int n_components = dim,
+                 const double       time         = 0)
     : dealii::Function<dim>(n_components, time)
     , f(f)
   {}
@@ -85,16 +88,24 @@ for_each_unknown(const fdas::Fluid::NavierStokesSolver<dim> &s, F &&f)
     }
 }
 
-/// Max-norm error (over all ranks) of the velocity against @p exact at the solver's time.
+/// Max-norm error (over all ranks) of the velocity against @p exact at the
+/// solver's time.
 template <int dim>
 double
-velocity_error(const fdas::Fluid::NavierStokesSolver<dim> &s, dealii::Function<dim> &exact)
+velocity_error(const fdas::Fluid::NavierStokesSolver<dim> &s,
+               dealii::Function<dim>                      &exact)
 {
   exact.set_time(s.time());
   double e = 0;
-  for_each_unknown(s, [&](unsigned int c, const std::array<int, dim> &, std::size_t i, const dealii::Point<dim> &x) {
-    e = std::max(e, std::abs(s.velocity(c)[i] - exact.value(x, c)));
-  });
+  for_each_unknown(s,
+                   [&](unsigned int c,
+                       const std::array<int, dim> &,
+                       std::size_t               i,
+                       const dealii::Point<dim> &x) {
+                     e =
+                       std::max(e,
+                                std::abs(s.velocity(c)[i] - exact.value(x, c)));
+                   });
   return dealii::Utilities::MPI::max(e, MPI_COMM_WORLD);
 }
 

@@ -4,38 +4,42 @@
 // six in 3D (12 x 10 x 8 cells). Start: a pseudo-random, not divergence-free
 // field; boundary data time dependent, with normal components that carry no
 // net flux (so that closed boxes are admissible).
+#include <cmath>
+
 #include "../tests/fluid_common.h"
 #include "../tests/tests.h"
-
-#include <cmath>
 
 using namespace dealii;
 
 namespace
 {
-  const std::vector<std::pair<std::string, std::array<std::string, 2>>> pairs = {
-    {"periodic-periodic", {{"periodic", "periodic"}}},
-    {"velocity-velocity", {{"velocity", "velocity"}}},
-    {"velocity-outflow", {{"velocity", "outflow"}}},
-    {"outflow-velocity", {{"outflow", "velocity"}}},
-    {"outflow-outflow", {{"outflow", "outflow"}}}};
+  const std::vector<std::pair<std::string, std::array<std::string, 2>>> pairs =
+    {{"periodic-periodic", {{"periodic", "periodic"}}},
+     {"velocity-velocity", {{"velocity", "velocity"}}},
+     {"velocity-outflow", {{"velocity", "outflow"}}},
+     {"outflow-velocity", {{"outflow", "velocity"}}},
+     {"outflow-outflow", {{"outflow", "outflow"}}}};
 
   template <int dim>
   bool
-  run(const std::array<unsigned int, dim> &which, const std::array<unsigned int, dim> &cells)
+  run(const std::array<unsigned int, dim> &which,
+      const std::array<unsigned int, dim> &cells)
   {
-    const char        *ax = "xyz";
-    const std::string  g  = dim == 2 ? "0.3*sin(2*y+t); 0.2*cos(3*x)+0.1*t" :
-                                       "0.3*sin(2*y+z+t); 0.2*cos(3*x)+0.1*t; 0.1*sin(x-y)+0.2*t";
-    std::string text = "subsection Fluid\n set Reynolds number = 50\n set Time step = 0.001\n"
-                       " set FFTW planning = estimate\n subsection Grid\n  set Box size = ";
+    const char       *ax = "xyz";
+    const std::string g =
+      dim == 2 ? "0.3*sin(2*y+t); 0.2*cos(3*x)+0.1*t" :
+                 "0.3*sin(2*y+z+t); 0.2*cos(3*x)+0.1*t; 0.1*sin(x-y)+0.2*t";
+    std::string text =
+      "subsection Fluid\n set Reynolds number = 50\n set Time step = 0.001\n"
+      " set FFTW planning = estimate\n subsection Grid\n  set Box size = ";
     for (unsigned int a = 0; a < dim; ++a)
       text += (a ? ", " : "") + num(cells[a] / double(cells[0]));
     text += "\n  set Cells along x = " + std::to_string(cells[0]) + "\n end\n";
     for (unsigned int a = 0; a < dim; ++a)
       for (unsigned int k = 0; k < 2; ++k)
-        text += std::string(" subsection Boundary ") + ax[a] + (k ? "+" : "-") + "\n  set Type = " +
-                pairs[which[a]].second[k] + "\n  set Velocity = " + g + "\n end\n";
+        text += std::string(" subsection Boundary ") + ax[a] + (k ? "+" : "-") +
+                "\n  set Type = " + pairs[which[a]].second[k] +
+                "\n  set Velocity = " + g + "\n end\n";
     text += "end\n";
     auto s = make_solver<dim>(text);
 
@@ -60,7 +64,8 @@ namespace
     std::string name;
     for (unsigned int a = 0; a < dim; ++a)
       name += std::string(a ? ", " : "") + ax[a] + ": " + pairs[which[a]].first;
-    check(ok && umax > 0.05 && std::isfinite(umax), "relative divergence < 1e-12 after each of 3 steps (" + name + ")");
+    check(ok && umax > 0.05 && std::isfinite(umax),
+          "relative divergence < 1e-12 after each of 3 steps (" + name + ")");
     return ok;
   }
 } // namespace
@@ -73,8 +78,12 @@ main(int argc, char **argv)
   for (unsigned int i = 0; i < pairs.size(); ++i)
     for (unsigned int j = 0; j < pairs.size(); ++j)
       run<2>({{i, j}}, {{24, 16}});
-  const std::vector<std::array<unsigned int, 3>> combos3 = {
-    {{0, 0, 0}}, {{1, 1, 1}}, {{2, 0, 1}}, {{0, 3, 4}}, {{4, 1, 0}}, {{1, 2, 3}}};
+  const std::vector<std::array<unsigned int, 3>> combos3 = {{{0, 0, 0}},
+                                                            {{1, 1, 1}},
+                                                            {{2, 0, 1}},
+                                                            {{0, 3, 4}},
+                                                            {{4, 1, 0}},
+                                                            {{1, 2, 3}}};
   for (const auto &w : combos3)
     run<3>(w, {{12, 10, 8}});
   return n_failed_checks() != 0;

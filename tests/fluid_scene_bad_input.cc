@@ -50,12 +50,15 @@ end
   body(const std::string &center, const double radius)
   {
     return "subsection Rigid bodies\n set Number of bodies = 1\n subsection Body 1\n"
-           "  set Name = cylinder\n  set Center = " + center + "\n  set Radius = " +
-           std::to_string(radius) + "\n end\nend\n";
+           "  set Name = cylinder\n  set Center = " +
+           center + "\n  set Radius = " + std::to_string(radius) +
+           "\n end\nend\n";
   }
 
   void
-  expect_input_error(const std::string &name, const std::string &prm_text, const std::string &must_contain)
+  expect_input_error(const std::string &name,
+                     const std::string &prm_text,
+                     const std::string &must_contain)
   {
     std::filesystem::remove_all("fluid-bad-input-output");
     const std::string file = "fluid_bad_input_case.prm";
@@ -63,13 +66,16 @@ end
     std::ostringstream out, err;
     const int          code    = fdas::run_command_line({file}, out, err);
     const std::string  message = err.str();
-    const auto         n_lines = std::count(message.begin(), message.end(), '\n');
-    dealii::deallog << name << ": exit " << code << ", " << n_lines << " line(s): " << message;
+    const auto n_lines = std::count(message.begin(), message.end(), '\n');
+    dealii::deallog << name << ": exit " << code << ", " << n_lines
+                    << " line(s): " << message;
     check(code == 1, name + ": exit code 1", std::to_string(code));
     check(n_lines == 1, name + ": one line", message);
-    check(message.find(must_contain) != std::string::npos, name + ": message names '" + must_contain + "'",
+    check(message.find(must_contain) != std::string::npos,
+          name + ": message names '" + must_contain + "'",
           message);
-    check(!std::filesystem::exists("fluid-bad-input-output"), name + ": no output written");
+    check(!std::filesystem::exists("fluid-bad-input-output"),
+          name + ": no output written");
   }
 } // namespace
 
@@ -84,31 +90,46 @@ main(int argc, char **argv)
     std::filesystem::remove_all("fluid-bad-input-output");
     std::ofstream("fluid_bad_input_case.prm") << base + body("2, 1", 0.4);
     std::ostringstream out, err;
-    const int          code = fdas::run_command_line({"fluid_bad_input_case.prm"}, out, err);
+    const int          code =
+      fdas::run_command_line({"fluid_bad_input_case.prm"}, out, err);
     check(code == 0, "valid scene with a body runs", err.str());
     std::filesystem::remove_all("fluid-bad-input-output");
   }
   // h = 1/8; Peskin 4-point reaches 2 h = 0.25 from a marker.
-  expect_input_error("body outside the grid", base + body("5, 1", 0.4), "Rigid bodies/Body 1/Center");
-  expect_input_error("body through a periodic face", base + body("0.2, 1", 0.4), "Rigid bodies/Body 1/Center");
-  expect_input_error("body within the kernel support of a wall", base + body("2, 1.6", 0.4),
+  expect_input_error("body outside the grid",
+                     base + body("5, 1", 0.4),
+                     "Rigid bodies/Body 1/Center");
+  expect_input_error("body through a periodic face",
+                     base + body("0.2, 1", 0.4),
+                     "Rigid bodies/Body 1/Center");
+  expect_input_error("body within the kernel support of a wall",
+                     base + body("2, 1.6", 0.4),
                      "Rigid bodies/Body 1/Center");
   expect_input_error("fluid and elastic solid together",
-                     base + "set Enable solid = true\n", "Enable solid");
-  expect_input_error("neither fluid nor solid", base + "set Enable fluid = false\n", "Enable fluid");
+                     base + "set Enable solid = true\n",
+                     "Enable solid");
+  expect_input_error("neither fluid nor solid",
+                     base + "set Enable fluid = false\n",
+                     "Enable fluid");
   expect_input_error("contradictory time steps",
-                     base + "subsection Fluid\n set Time step = 0.01\nend\n", "Fluid/Time step");
+                     base + "subsection Fluid\n set Time step = 0.01\nend\n",
+                     "Fluid/Time step");
   expect_input_error("rigid bodies without the fluid",
-                     base + "set Enable fluid = false\nset Enable solid = true\n" + body("2, 1", 0.4),
+                     base +
+                       "set Enable fluid = false\nset Enable solid = true\n" +
+                       body("2, 1", 0.4),
                      "Rigid bodies/Number of bodies");
-  expect_input_error("bad initial velocity",
-                     base + "subsection Fluid\n set Initial velocity = sin(q); 0\nend\n",
-                     "Fluid/Initial velocity");
-  expect_input_error("duplicate body names",
-                     base + "subsection Rigid bodies\n set Number of bodies = 2\n subsection Body 1\n"
-                            "  set Center = 1, 1\n  set Radius = 0.3\n end\n subsection Body 2\n"
-                            "  set Center = 3, 1\n  set Radius = 0.3\n end\nend\n",
-                     "Rigid bodies/Body 2/Name");
+  expect_input_error(
+    "bad initial velocity",
+    base + "subsection Fluid\n set Initial velocity = sin(q); 0\nend\n",
+    "Fluid/Initial velocity");
+  expect_input_error(
+    "duplicate body names",
+    base +
+      "subsection Rigid bodies\n set Number of bodies = 2\n subsection Body 1\n"
+      "  set Center = 1, 1\n  set Radius = 0.3\n end\n subsection Body 2\n"
+      "  set Center = 3, 1\n  set Radius = 0.3\n end\nend\n",
+    "Rigid bodies/Body 2/Name");
   std::filesystem::remove("fluid_bad_input_case.prm");
   return n_failed_checks() != 0;
 }

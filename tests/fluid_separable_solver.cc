@@ -10,9 +10,9 @@
 
 #include <fdas/fluid/separable_solver.h>
 
-#include "../tests/tests.h"
-
 #include <random>
+
+#include "../tests/tests.h"
 
 using namespace fdas::Fluid;
 
@@ -27,15 +27,18 @@ namespace
 
   // Dense 1D matrix of the homogeneous closure, on the unknowns [begin, end).
   std::vector<std::vector<double>>
-  dense(const Case &c, const unsigned int n, const AxisDiscretization &d, const double h)
+  dense(const Case               &c,
+        const unsigned int        n,
+        const AxisDiscretization &d,
+        const double              h)
   {
-    const int m = d.end - d.begin;
+    const int                        m = d.end - d.begin;
     std::vector<std::vector<double>> A(m, std::vector<double>(m, 0.0));
     const int last = c.faces ? int(n) : int(n) - 1; // last logical point
     for (int r = 0; r < m; ++r)
       {
-        const int j = d.begin + r;
-        auto add = [&](const int l, const double w) {
+        const int j   = d.begin + r;
+        auto      add = [&](const int l, const double w) {
           // Maps logical neighbour l to the unknowns with the ghost rule.
           if (l >= d.begin && l < d.end)
             A[r][l - d.begin] += w;
@@ -86,38 +89,60 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   InitLog                                  log;
   const std::vector<Case>                  cases = {
-    {"periodic", AxisEnd::periodic, AxisEnd::periodic, false, false, false},
-    {"faces D-D", AxisEnd::dirichlet, AxisEnd::dirichlet, true, false, false},
-    {"faces D-N", AxisEnd::dirichlet, AxisEnd::neumann, true, false, false},
-    {"faces N-D", AxisEnd::neumann, AxisEnd::dirichlet, true, false, false},
-    {"faces N-N", AxisEnd::neumann, AxisEnd::neumann, true, false, false},
-    {"cells D-D", AxisEnd::dirichlet, AxisEnd::dirichlet, false, false, false},
-    {"cells D-N", AxisEnd::dirichlet, AxisEnd::neumann, false, false, false},
-    {"cells N-D", AxisEnd::neumann, AxisEnd::dirichlet, false, false, false},
-    {"cells N-N", AxisEnd::neumann, AxisEnd::neumann, false, false, false},
-    {"cells D-D tridiagonal quadratic", AxisEnd::dirichlet, AxisEnd::dirichlet, false, true, true},
-    {"cells D-N tridiagonal quadratic", AxisEnd::dirichlet, AxisEnd::neumann, false, true, true},
-    {"cells N-D tridiagonal quadratic", AxisEnd::neumann, AxisEnd::dirichlet, false, true, true},
-    {"cells D-D tridiagonal linear", AxisEnd::dirichlet, AxisEnd::dirichlet, false, true, false}};
+                     {"periodic", AxisEnd::periodic, AxisEnd::periodic, false, false, false},
+                     {"faces D-D", AxisEnd::dirichlet, AxisEnd::dirichlet, true, false, false},
+                     {"faces D-N", AxisEnd::dirichlet, AxisEnd::neumann, true, false, false},
+                     {"faces N-D", AxisEnd::neumann, AxisEnd::dirichlet, true, false, false},
+                     {"faces N-N", AxisEnd::neumann, AxisEnd::neumann, true, false, false},
+                     {"cells D-D", AxisEnd::dirichlet, AxisEnd::dirichlet, false, false, false},
+                     {"cells D-N", AxisEnd::dirichlet, AxisEnd::neumann, false, false, false},
+                     {"cells N-D", AxisEnd::neumann, AxisEnd::dirichlet, false, false, false},
+                     {"cells N-N", AxisEnd::neumann, AxisEnd::neumann, false, false, false},
+                     {"cells D-D tridiagonal quadratic",
+                      AxisEnd::dirichlet,
+                      AxisEnd::dirichlet,
+                      false,
+                      true,
+                      true},
+                     {"cells D-N tridiagonal quadratic",
+                      AxisEnd::dirichlet,
+                      AxisEnd::neumann,
+                      false,
+                      true,
+                      true},
+                     {"cells N-D tridiagonal quadratic",
+                      AxisEnd::neumann,
+                      AxisEnd::dirichlet,
+                      false,
+                      true,
+                      true},
+                     {"cells D-D tridiagonal linear",
+                      AxisEnd::dirichlet,
+                      AxisEnd::dirichlet,
+                      false,
+                      true,
+                      false}};
   std::mt19937                           rng(7);
   std::uniform_real_distribution<double> U(-1, 1);
-  const double                           h = 0.1;
+  const double                           h  = 0.1;
   const unsigned int                     nx = 12, ny = 9;
   for (const Case &cx : cases)
     for (const Case &cy : {cases[0], cases[2], cases[8], cases[10]})
       {
         if (cx.tridiagonal && cy.tridiagonal)
           continue; // one tridiagonal axis at most
-        const auto dx = second_difference(nx, cx.low, cx.high, cx.faces, cx.tridiagonal, cx.quadratic, h);
-        const auto dy = second_difference(ny, cy.low, cy.high, cy.faces, cy.tridiagonal, cy.quadratic, h);
-        const int  P = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-        const int  R = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
-        const int  my_all = dy.end - dy.begin;
-        const int  row0 = R * my_all / P, rows = (R + 1) * my_all / P - row0;
+        const auto dx = second_difference(
+          nx, cx.low, cx.high, cx.faces, cx.tridiagonal, cx.quadratic, h);
+        const auto dy = second_difference(
+          ny, cy.low, cy.high, cy.faces, cy.tridiagonal, cy.quadratic, h);
+        const int P = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+        const int R = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+        const int my_all = dy.end - dy.begin;
+        const int row0 = R * my_all / P, rows = (R + 1) * my_all / P - row0;
         SeparableSolver<2> s;
         s.reinit({{dx.op, dy.op}}, FFTW_ESTIMATE, MPI_COMM_WORLD, row0, rows);
-        const auto   Ax = dense(cx, nx, dx, h), Ay = dense(cy, ny, dy, h);
-        const int    mx = dx.end - dx.begin, my = dy.end - dy.begin;
+        const auto Ax = dense(cx, nx, dx, h), Ay = dense(cy, ny, dy, h);
+        const int  mx = dx.end - dx.begin, my = dy.end - dy.begin;
         std::vector<double> x(mx * my), r(mx * my, 0.0);
         for (auto &v : x)
           v = U(rng);
@@ -125,8 +150,10 @@ main(int argc, char **argv)
           {
             const double b = (a == 0 ? -1.0 : 0.05);
             // Pure Neumann/periodic Poisson: remove the null space first.
-            const bool singular = a == 0 && cx.low != AxisEnd::dirichlet && cx.high != AxisEnd::dirichlet &&
-                                  cy.low != AxisEnd::dirichlet && cy.high != AxisEnd::dirichlet;
+            const bool singular = a == 0 && cx.low != AxisEnd::dirichlet &&
+                                  cx.high != AxisEnd::dirichlet &&
+                                  cy.low != AxisEnd::dirichlet &&
+                                  cy.high != AxisEnd::dirichlet;
             std::vector<double> xx = x;
             if (singular)
               continue;
@@ -140,7 +167,9 @@ main(int argc, char **argv)
                     v -= b * Ay[j][k] * xx[i + mx * k];
                   r[i + mx * j] = v;
                 }
-            std::copy(r.begin() + mx * row0, r.begin() + mx * (row0 + rows), s.data());
+            std::copy(r.begin() + mx * row0,
+                      r.begin() + mx * (row0 + rows),
+                      s.data());
             s.solve(a, b);
             double e = 0, nrm = 0;
             for (std::size_t q = 0; q < std::size_t(mx * rows); ++q)
@@ -148,8 +177,9 @@ main(int argc, char **argv)
             for (std::size_t q = 0; q < xx.size(); ++q)
               nrm = std::max(nrm, std::abs(xx[q]));
             e = dealii::Utilities::MPI::max(e, MPI_COMM_WORLD);
-            check(e < 1e-11 * nrm, std::string(a == 0 ? "Poisson" : "Helmholtz") + " x: " + cx.name + ", y: " + cy.name +
-                                     " solved to round-off",
+            check(e < 1e-11 * nrm,
+                  std::string(a == 0 ? "Poisson" : "Helmholtz") + " x: " +
+                    cx.name + ", y: " + cy.name + " solved to round-off",
                   std::to_string(e));
           }
       }

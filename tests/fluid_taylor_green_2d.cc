@@ -2,10 +2,10 @@
 // max-norm velocity error against the closed form. Space: 16, 32, 64 cells
 // with dt = 0.2 h (so the time error shrinks like h^2 as well). Time: 32
 // cells, dt = 0.05, 0.025, 0.0125 against a dt = 0.05/16 run on the same grid.
+#include <cmath>
+
 #include "../tests/fluid_common.h"
 #include "../tests/tests.h"
-
-#include <cmath>
 
 using namespace dealii;
 
@@ -19,8 +19,9 @@ namespace
     return "subsection Fluid\n set Reynolds number = " + num(Re) +
            "\n set Time step = " + num(dt) +
            "\n set FFTW planning = estimate\n"
-           " subsection Grid\n  set Box size = " + num(2 * M_PI) + ", " +
-           num(2 * M_PI) + "\n  set Cells along x = " + std::to_string(n) + "\n end\nend\n";
+           " subsection Grid\n  set Box size = " +
+           num(2 * M_PI) + ", " + num(2 * M_PI) +
+           "\n  set Cells along x = " + std::to_string(n) + "\n end\nend\n";
   }
 
   LambdaFunction<2>
@@ -28,7 +29,8 @@ namespace
   {
     return LambdaFunction<2>([](const Point<2> &x, unsigned int c, double t) {
       const double F = std::exp(-2.0 * t / Re);
-      return c == 0 ? -std::cos(x[0]) * std::sin(x[1]) * F : std::sin(x[0]) * std::cos(x[1]) * F;
+      return c == 0 ? -std::cos(x[0]) * std::sin(x[1]) * F :
+                      std::sin(x[0]) * std::cos(x[1]) * F;
     });
   }
 
@@ -62,7 +64,7 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  InitLog log;
+  InitLog                          log;
   deallog << std::setprecision(4);
 
   // Spatial order.
@@ -74,14 +76,15 @@ main(int argc, char **argv)
       auto         u = exact_velocity();
       e.push_back(velocity_error(*s, u));
       deallog << "space n = " << n << " error = " << e.back()
-              << " relative divergence below 1e-12: " << (s->relative_divergence() < 1e-12 ? "yes" : "no")
-              << std::endl;
+              << " relative divergence below 1e-12: "
+              << (s->relative_divergence() < 1e-12 ? "yes" : "no") << std::endl;
     }
   for (unsigned int i = 1; i < e.size(); ++i)
     {
       const double order = std::log2(e[i - 1] / e[i]);
-      deallog << "spatial order = " << std::fixed << std::setprecision(2) << order << std::defaultfloat
-              << std::setprecision(4) << std::endl;
+      deallog << "spatial order = " << std::fixed << std::setprecision(2)
+              << order << std::defaultfloat << std::setprecision(4)
+              << std::endl;
       check(order >= 1.9, "observed spatial order >= 1.9");
     }
 
@@ -96,13 +99,15 @@ main(int argc, char **argv)
         for (std::size_t i = 0; i < s->velocity(c).size(); ++i)
           m = std::max(m, std::abs(s->velocity(c)[i] - ref->velocity(c)[i]));
       et.push_back(Utilities::MPI::max(m, MPI_COMM_WORLD));
-      deallog << "time dt = " << dt << " difference to reference = " << et.back() << std::endl;
+      deallog << "time dt = " << dt
+              << " difference to reference = " << et.back() << std::endl;
     }
   for (unsigned int i = 1; i < et.size(); ++i)
     {
       const double order = std::log2(et[i - 1] / et[i]);
-      deallog << "temporal order = " << std::fixed << std::setprecision(2) << order << std::defaultfloat
-              << std::setprecision(4) << std::endl;
+      deallog << "temporal order = " << std::fixed << std::setprecision(2)
+              << order << std::defaultfloat << std::setprecision(4)
+              << std::endl;
       check(order >= 1.9, "observed temporal order >= 1.9");
     }
   return n_failed_checks() != 0;

@@ -4,8 +4,8 @@
 // oblate bell with a thickened top: arc length to the rim = a E(m) (complete
 // elliptic integral), apex thickness h + epsilon, body coordinates against an
 // independent construction, volume against an independent (Pappus) quadrature.
-// (3) A non-axisymmetric cap (R1 != R3): the inversion recovers (theta, phi, q).
-// (4) InputErrors: 2D, a wall thicker than the radius.
+// (3) A non-axisymmetric cap (R1 != R3): the inversion recovers (theta, phi,
+// q). (4) InputErrors: 2D, a wall thicker than the radius.
 #include <fdas/solid/geometry/interface.h>
 
 #include "plugin_test_tools.h"
@@ -75,7 +75,7 @@ namespace
     double
     volume() const
     {
-      const unsigned int n  = 2000;
+      const unsigned int n     = 2000;
       const double       gp[3] = {-std::sqrt(0.6), 0, std::sqrt(0.6)};
       const double       gw[3] = {5. / 9, 8. / 9, 5. / 9};
       double             V     = 0;
@@ -107,7 +107,8 @@ namespace
   };
 
   std::string
-  bell_prm(const Reference &r, const unsigned int refinements,
+  bell_prm(const Reference   &r,
+           const unsigned int refinements,
            const unsigned int layers)
   {
     return "set Semi-axis R1 = " + std::to_string(r.R1) +
@@ -121,10 +122,12 @@ namespace
            "\nset Cells across thickness = " + std::to_string(layers);
   }
 
-  // Body coordinates of points built from (theta, phi, q) against the reference.
+  // Body coordinates of points built from (theta, phi, q) against the
+  // reference.
   void
-  check_points(const Interface<3> &geometry, const Reference &ref,
-               const std::string &name)
+  check_points(const Interface<3> &geometry,
+               const Reference    &ref,
+               const std::string  &name)
   {
     double max_error = 0;
     for (const double theta : {0., 0.05, 0.4, 0.9, 0.999 * ref.opening})
@@ -136,7 +139,7 @@ namespace
             // At the apex phi is undefined: the plugin uses phi = 0 there
             // (tangent e_x), which matters for the length when R1 != R3.
             const double phi_length = theta > 0 ? phi : 0.;
-            double e = std::abs(b.s - ref.arc(theta, phi)) +
+            double       e          = std::abs(b.s - ref.arc(theta, phi)) +
                        std::abs(b.length - ref.arc(ref.opening, phi_length)) +
                        std::abs(b.zeta - q * t) + std::abs(b.thickness - t) +
                        (b.normal - ref.normal(theta, phi)).norm();
@@ -168,17 +171,20 @@ main(int argc, char **argv)
     const double    V_exact = 2. / 3 * M_PI * (R * R * R - Ri * Ri * Ri);
     check(std::abs(ref.volume() - V_exact) < 1e-9 * V_exact,
           "reference quadrature reproduces the hemispherical shell volume");
-    const double exact[4] = {M_PI * (R * R - Ri * Ri), 0, 2 * M_PI * Ri * Ri,
-                             2 * M_PI * R * R};
-    double previous[4] = {1e300, 1e300, 1e300, 1e300};
+    const double exact[4]    = {M_PI * (R * R - Ri * Ri),
+                                0,
+                                2 * M_PI * Ri * Ri,
+                                2 * M_PI * R * R};
+    double       previous[4] = {1e300, 1e300, 1e300, 1e300};
     for (unsigned int r = 2; r <= 4; ++r)
       {
         const auto geometry =
           make_plugin<Interface<3>>("bell", bell_prm(ref, r, 1));
         Triangulation<3> tria;
         geometry->create_coarse_mesh(tria);
-        const double e_V = std::abs(GridTools::volume(tria) - V_exact) / V_exact;
-        const auto   areas = boundary_areas(tria);
+        const double e_V =
+          std::abs(GridTools::volume(tria) - V_exact) / V_exact;
+        const auto areas = boundary_areas(tria);
         deallog << "refinements " << r << " cells " << tria.n_active_cells()
                 << " relative errors: volume " << fmt(e_V, 2);
         bool converging = e_V < previous[1];
@@ -199,13 +205,16 @@ main(int argc, char **argv)
         if (r == 2)
           check(valid_p4est_coarse_mesh(tria), "p4est coarse mesh");
       }
-    const auto geometry = make_plugin<Interface<3>>("bell", bell_prm(ref, 1, 1));
+    const auto geometry =
+      make_plugin<Interface<3>>("bell", bell_prm(ref, 1, 1));
     // Closed forms on the sphere: s = R theta, length = pi R / 2.
     const auto b = geometry->body_coordinates(ref.point(0.7, 0.3, 0.4));
-    deallog << "theta 0.7, phi 0.3, q 0.4: s " << fmt(b.s) << " (R theta = "
-            << fmt(0.35) << ") length " << fmt(b.length) << " zeta "
-            << fmt(b.zeta) << " normal " << fmt(b.normal) << std::endl;
-    check(std::abs(b.s - 0.35) < 1e-12 && std::abs(b.length - M_PI / 4) < 1e-12 &&
+    deallog << "theta 0.7, phi 0.3, q 0.4: s " << fmt(b.s)
+            << " (R theta = " << fmt(0.35) << ") length " << fmt(b.length)
+            << " zeta " << fmt(b.zeta) << " normal " << fmt(b.normal)
+            << std::endl;
+    check(std::abs(b.s - 0.35) < 1e-12 &&
+            std::abs(b.length - M_PI / 4) < 1e-12 &&
             std::abs(b.zeta - 0.02) < 1e-12,
           "sphere: s = R theta, length = pi R/2, zeta = q h");
     check_points(*geometry, ref, "sphere");
@@ -215,7 +224,8 @@ main(int argc, char **argv)
     deallog << "paper's bell R1 = R3 = 0.5, R2 = 0.25, h = 0.03, epsilon = 0.1"
             << std::endl;
     const Reference ref{0.5, 0.25, 0.5, 0.03, 0.1, 0.5, M_PI / 2};
-    const auto geometry = make_plugin<Interface<3>>("bell", bell_prm(ref, 3, 2));
+    const auto      geometry =
+      make_plugin<Interface<3>>("bell", bell_prm(ref, 3, 2));
     // Quarter of the ellipse perimeter: a E(m), m = 1 - b^2/a^2 = 0.75,
     // E(0.75) = 1.2110560275684595.
     const double quarter = 0.5 * 1.2110560275684595;
@@ -235,7 +245,7 @@ main(int argc, char **argv)
           "rim: thickness h");
     check_points(*geometry, ref, "paper bell");
 
-    const double V_ref = ref.volume();
+    const double V_ref    = ref.volume();
     double       previous = 1e300;
     for (unsigned int r = 2; r <= 4; ++r)
       {
@@ -251,14 +261,16 @@ main(int argc, char **argv)
         if (r == 4)
           check(e < 4e-3, "volume within 0.4% at 4 refinements");
       }
-    deallog << "shell volume (reference quadrature) " << fmt(V_ref) << std::endl;
+    deallog << "shell volume (reference quadrature) " << fmt(V_ref)
+            << std::endl;
   }
 
   {
     deallog << "non-axisymmetric cap R1 = 0.5, R2 = 0.3, R3 = 0.4, opening 120"
             << std::endl;
     const Reference ref{0.5, 0.3, 0.4, 0.04, 0.05, 0.4, 2 * M_PI / 3};
-    const auto geometry = make_plugin<Interface<3>>("bell", bell_prm(ref, 2, 2));
+    const auto      geometry =
+      make_plugin<Interface<3>>("bell", bell_prm(ref, 2, 2));
     Triangulation<3> tria;
     geometry->create_coarse_mesh(tria);
     check(all_cells_positive(tria) && valid_p4est_coarse_mesh(tria),

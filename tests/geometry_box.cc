@@ -41,10 +41,12 @@ main(int argc, char **argv)
       for (const auto &face : cell->face_iterators())
         if (face->at_boundary())
           {
-            const Point<2> c = face->center();
+            const Point<2>           c        = face->center();
             const types::boundary_id expected = std::abs(c[0] - 1) < 1e-12 ? 0 :
-                                 std::abs(c[0] - 3) < 1e-12 ? 1 :
-                                 std::abs(c[1] + 0.5) < 1e-12 ? 2 : 3;
+                                                std::abs(c[0] - 3) < 1e-12 ? 1 :
+                                                std::abs(c[1] + 0.5) < 1e-12 ?
+                                                                             2 :
+                                                                             3;
             ids_at_right_place &= (face->boundary_id() == expected);
           }
     check(ids_at_right_place, "2D boundary ids at x min/max, y min/max");
@@ -62,8 +64,9 @@ main(int argc, char **argv)
   }
 
   {
-    deallog << "3D plate (1, 0.03, 0.25) of the paper's Fig. 10, 20 x 2 x 5 cells"
-            << std::endl;
+    deallog
+      << "3D plate (1, 0.03, 0.25) of the paper's Fig. 10, 20 x 2 x 5 cells"
+      << std::endl;
     const auto geometry = make_plugin<Interface<3>>(
       "box",
       "set Origin = 0, 0, 0\nset Length = 1\nset Thickness = 0.03\n"

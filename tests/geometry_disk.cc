@@ -31,7 +31,7 @@ main(int argc, char **argv)
       const double N       = 4 << r;
       const double polygon = 0.5 * N * R * R * std::sin(2 * M_PI / N);
       const double V       = GridTools::volume(tria);
-      const double error   = std::abs(V - M_PI * R * R * h) / (M_PI * R * R * h);
+      const double error = std::abs(V - M_PI * R * R * h) / (M_PI * R * R * h);
       deallog << "refinements " << r << " cells " << tria.n_active_cells()
               << " volume " << fmt(V) << " relative error to pi R^2 h "
               << fmt(error, 3) << std::endl;
@@ -59,8 +59,9 @@ main(int argc, char **argv)
           if (face->at_boundary())
             {
               const double y = face->center()[1] - c[1];
-              ids_ok &= face->boundary_id() ==
-                        (y < -0.49 * h ? 2 : y > 0.49 * h ? 3 : 0);
+              ids_ok &= face->boundary_id() == (y < -0.49 * h ? 2 :
+                                                y > 0.49 * h  ? 3 :
+                                                                0);
             }
       check(inside, "disk in the x-z plane, |y - y_c| <= h/2");
       check(ids_ok, "bottom at y min, top at y max");

@@ -39,9 +39,9 @@ main(int argc, char **argv)
     deallog << "2D beam.msh: [0,2] x [0,0.2], 4 quads, tags head 1, tail 2, "
                "bottom 3, top 4, cells 7"
             << std::endl;
-    const auto g = make_plugin<Interface<2>>("mesh file",
-                                             "set File name = " + data +
-                                               "beam.msh");
+    const auto g =
+      make_plugin<Interface<2>>("mesh file",
+                                "set File name = " + data + "beam.msh");
     Triangulation<2> tria;
     g->create_coarse_mesh(tria);
     report(tria);
@@ -63,13 +63,15 @@ main(int argc, char **argv)
           "2D bounding-box body coordinates");
 
     deallog << "scaled by 2" << std::endl;
-    const auto gs = make_plugin<Interface<2>>(
-      "mesh file", "set File name = " + data + "beam.msh\nset Scale = 2");
+    const auto       gs = make_plugin<Interface<2>>("mesh file",
+                                              "set File name = " + data +
+                                                "beam.msh\nset Scale = 2");
     Triangulation<2> scaled;
     gs->create_coarse_mesh(scaled);
     const auto bs = gs->body_coordinates(Point<2>(1, 0.1));
     deallog << "volume " << fmt(GridTools::volume(scaled)) << " length "
-            << fmt(bs.length) << " thickness " << fmt(bs.thickness) << std::endl;
+            << fmt(bs.length) << " thickness " << fmt(bs.thickness)
+            << std::endl;
     check(std::abs(GridTools::volume(scaled) - 1.6) < 1e-14 &&
             std::abs(bs.length - 4) < 1e-14 &&
             std::abs(bs.thickness - 0.4) < 1e-14 && std::abs(bs.s - 1) < 1e-14,
@@ -80,9 +82,9 @@ main(int argc, char **argv)
     deallog << "3D block.msh: [0,2] x [0,0.2] x [0,0.5], 2 hexes, tags x=0: 1, "
                "x=2: 2, others untagged"
             << std::endl;
-    const auto g = make_plugin<Interface<3>>("mesh file",
-                                             "set File name = " + data +
-                                               "block.msh");
+    const auto g =
+      make_plugin<Interface<3>>("mesh file",
+                                "set File name = " + data + "block.msh");
     Triangulation<3> tria;
     g->create_coarse_mesh(tria);
     report(tria);
@@ -99,7 +101,8 @@ main(int argc, char **argv)
 
   {
     const std::string m1 = expect_exception<fdas::InputError>([] {
-      make_plugin<Interface<2>>("mesh file", "set File name = no_such_mesh.msh");
+      make_plugin<Interface<2>>("mesh file",
+                                "set File name = no_such_mesh.msh");
     });
     deallog << m1 << std::endl;
     check(m1.find("Solid/Geometry/mesh file/File name") != std::string::npos &&

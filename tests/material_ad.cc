@@ -38,8 +38,8 @@ make(const std::string &name, const std::string &settings)
 
 template <int dim>
 double
-total_energy(const MaterialModel::Interface<dim> &m,
-             const Tensor<2, dim>                 &F,
+total_energy(const MaterialModel::Interface<dim>     &m,
+             const Tensor<2, dim>                    &F,
              const Actuation::ActiveStrainValue<dim> &fa)
 {
   MaterialModel::Response<dim> r;
@@ -57,10 +57,10 @@ template <int dim>
 void
 check_model(const std::string &name, const std::string &settings)
 {
-  auto        m = make<dim>(name, settings);
-  std::mt19937 gen(42);
+  auto                                   m = make<dim>(name, settings);
+  std::mt19937                           gen(42);
   std::uniform_real_distribution<double> dist(-0.2, 0.2);
-  double      max_tangent_error = 0, max_stress_error = 0;
+  double max_tangent_error = 0, max_stress_error = 0;
   for (unsigned int trial = 0; trial < 5; ++trial)
     {
       Tensor<2, dim> F = unit_symmetric_tensor<dim>();
@@ -71,13 +71,15 @@ check_model(const std::string &name, const std::string &settings)
       for (unsigned int i = 0; i < dim; ++i)
         a[i] = 1 + dist(gen);
       a /= a.norm();
-      const auto fa = Actuation::ActiveStrain<dim>::compose(0.8 + dist(gen), a, trial % 2 == 0);
+      const auto fa = Actuation::ActiveStrain<dim>::compose(0.8 + dist(gen),
+                                                            a,
+                                                            trial % 2 == 0);
       for (const auto part : {MaterialModel::EnergyPart::distortional,
                               MaterialModel::EnergyPart::volumetric})
         {
           MaterialModel::Response<dim> r, rp, rm;
           m->evaluate(F, fa.Fa_inverse, fa.det_Fa, 0, part, true, r);
-          const double h = 1e-6;
+          const double h       = 1e-6;
           double       a_scale = 0, p_scale = 0;
           for (unsigned int k = 0; k < dim; ++k)
             for (unsigned int l = 0; l < dim; ++l)
@@ -98,20 +100,25 @@ check_model(const std::string &name, const std::string &settings)
                   for (unsigned int j = 0; j < dim; ++j)
                     max_tangent_error =
                       std::max(max_tangent_error,
-                               std::abs((rp.P[i][j] - rm.P[i][j]) / (2 * h) - r.A[i][j][k][l]) /
+                               std::abs((rp.P[i][j] - rm.P[i][j]) / (2 * h) -
+                                        r.A[i][j][k][l]) /
                                  a_scale);
                 // Stress entry (k,l) against the difference of energies.
                 max_stress_error =
                   std::max(max_stress_error,
-                           std::abs((rp.energy - rm.energy) / (2 * h) - r.P[k][l]) / p_scale);
+                           std::abs((rp.energy - rm.energy) / (2 * h) -
+                                    r.P[k][l]) /
+                             p_scale);
               }
         }
     }
   check(max_tangent_error < 1e-6,
-        name + " " + std::to_string(dim) + "D: AD tangent = FD of stress (rel 1e-6)",
+        name + " " + std::to_string(dim) +
+          "D: AD tangent = FD of stress (rel 1e-6)",
         std::to_string(max_tangent_error));
   check(max_stress_error < 1e-6,
-        name + " " + std::to_string(dim) + "D: AD stress = FD of energy (rel 1e-6)",
+        name + " " + std::to_string(dim) +
+          "D: AD stress = FD of energy (rel 1e-6)",
         std::to_string(max_stress_error));
 }
 
@@ -119,28 +126,42 @@ template <int dim>
 void
 check_neo_hookean_closed_form()
 {
-  const double G = 3.5, lambda0 = 170.;
-  auto         m = make<dim>("neo-Hookean",
+  const double   G = 3.5, lambda0 = 170.;
+  auto           m = make<dim>("neo-Hookean",
                      "set Shear modulus = 3.5\nset Volumetric penalty = 170");
   Tensor<2, dim> F = unit_symmetric_tensor<dim>();
   F[0][1]          = 0.3;
   F[1][0]          = -0.1;
   F[0][0]          = 1.2;
   Tensor<1, dim> a;
-  a[0] = std::cos(0.4);
-  a[1] = std::sin(0.4);
+  a[0]          = std::cos(0.4);
+  a[1]          = std::sin(0.4);
   const auto fa = Actuation::ActiveStrain<dim>::compose(0.7, a, true);
-  // Seed Eq. 13: P = lambda0 ln J F^-T + G (F Fa^-1 Fa^-T - F^-T) for det Fa = 1.
+  // Seed Eq. 13: P = lambda0 ln J F^-T + G (F Fa^-1 Fa^-T - F^-T) for det Fa
+  // = 1.
   const Tensor<2, dim> FinvT = transpose(invert(F));
   const Tensor<2, dim> P_exact =
     lambda0 * std::log(determinant(F)) * FinvT +
     G * (F * fa.Fa_inverse * transpose(fa.Fa_inverse) - FinvT);
   MaterialModel::Response<dim> r1, r2;
-  m->evaluate(F, fa.Fa_inverse, fa.det_Fa, 0, MaterialModel::EnergyPart::distortional, true, r1);
-  m->evaluate(F, fa.Fa_inverse, fa.det_Fa, 0, MaterialModel::EnergyPart::volumetric, true, r2);
+  m->evaluate(F,
+              fa.Fa_inverse,
+              fa.det_Fa,
+              0,
+              MaterialModel::EnergyPart::distortional,
+              true,
+              r1);
+  m->evaluate(F,
+              fa.Fa_inverse,
+              fa.det_Fa,
+              0,
+              MaterialModel::EnergyPart::volumetric,
+              true,
+              r2);
   const double err = (r1.P + r2.P - P_exact).norm() / P_exact.norm();
   check(err < 1e-13,
-        "neo-Hookean " + std::to_string(dim) + "D: AD stress = closed form (seed Eq. 13)",
+        "neo-Hookean " + std::to_string(dim) +
+          "D: AD stress = closed form (seed Eq. 13)",
         std::to_string(err));
 }
 
@@ -148,21 +169,38 @@ void
 check_simple_shear()
 {
   const double G = 2.0;
-  auto         m = make<2>("neo-Hookean", "set Shear modulus = 2\nset Volumetric penalty = 1e5");
-  const auto   fa = Actuation::ActiveStrain<2>::compose(1., Tensor<1, 2>({1., 0.}), true);
+  auto         m = make<2>("neo-Hookean",
+                   "set Shear modulus = 2\nset Volumetric penalty = 1e5");
+  const auto   fa =
+    Actuation::ActiveStrain<2>::compose(1., Tensor<1, 2>({1., 0.}), true);
   for (const double gamma : {0.1, 0.5, 1.0})
     {
       Tensor<2, 2> F = unit_symmetric_tensor<2>();
       F[0][1]        = gamma;
       MaterialModel::Response<2> r1, r2;
-      m->evaluate(F, fa.Fa_inverse, 1., 0, MaterialModel::EnergyPart::distortional, false, r1);
-      m->evaluate(F, fa.Fa_inverse, 1., 0, MaterialModel::EnergyPart::volumetric, false, r2);
+      m->evaluate(F,
+                  fa.Fa_inverse,
+                  1.,
+                  0,
+                  MaterialModel::EnergyPart::distortional,
+                  false,
+                  r1);
+      m->evaluate(F,
+                  fa.Fa_inverse,
+                  1.,
+                  0,
+                  MaterialModel::EnergyPart::volumetric,
+                  false,
+                  r2);
       const Tensor<2, 2> sigma = (r1.P + r2.P) * transpose(F) / determinant(F);
       deallog << "gamma " << gamma << " sigma_xy/G " << sigma[0][1] / G
-              << " (sigma_xx - sigma_yy)/G " << (sigma[0][0] - sigma[1][1]) / G << std::endl;
+              << " (sigma_xx - sigma_yy)/G " << (sigma[0][0] - sigma[1][1]) / G
+              << std::endl;
       check(std::abs(sigma[0][1] - G * gamma) < 1e-12 * G &&
-              std::abs(sigma[0][0] - sigma[1][1] - G * gamma * gamma) < 1e-12 * G,
-            "simple shear gamma = " + std::to_string(gamma) + " matches closed form");
+              std::abs(sigma[0][0] - sigma[1][1] - G * gamma * gamma) <
+                1e-12 * G,
+            "simple shear gamma = " + std::to_string(gamma) +
+              " matches closed form");
     }
 }
 
@@ -173,7 +211,8 @@ main(int argc, char **argv)
   InitLog                          log;
   // Every registered material, with its default parameters: a new plugin
   // is covered without touching this test.
-  const std::string names = PluginRegistry<MaterialModel::Interface<2>>::pattern_string();
+  const std::string names =
+    PluginRegistry<MaterialModel::Interface<2>>::pattern_string();
   deallog << "registered: " << names << std::endl;
   for (const auto &name : Utilities::split_string_list(names, '|'))
     {

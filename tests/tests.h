@@ -27,7 +27,10 @@ struct InitLog
     dealii::deallog.depth_console(0);
     dealii::deallog << std::setprecision(precision);
   }
-  ~InitLog() { dealii::deallog.detach(); }
+  ~InitLog()
+  {
+    dealii::deallog.detach();
+  }
 };
 
 /// Prints "OK name" or "FAILED name (detail)" and remembers failures; a

@@ -13,11 +13,12 @@ namespace fdas
     void
     ActiveStrain<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
-      prm.declare_entry("Stretch field",
-                        "none",
-                        PluginRegistry<StretchField<dim>>::selection(),
-                        PluginRegistry<StretchField<dim>>::documentation(
-                          "active stretch lambda_a(X, t) along the contraction direction"));
+      prm.declare_entry(
+        "Stretch field",
+        "none",
+        PluginRegistry<StretchField<dim>>::selection(),
+        PluginRegistry<StretchField<dim>>::documentation(
+          "active stretch lambda_a(X, t) along the contraction direction"));
       prm.declare_entry("Direction field",
                         "fixed",
                         PluginRegistry<DirectionField<dim>>::selection(),
@@ -41,15 +42,13 @@ namespace fdas
     void
     ActiveStrain<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      stretch_name = prm.get("Stretch field");
-      isochoric    = (prm.get("Transverse stretch") == "isochoric");
-      stretch_field =
-        PluginRegistry<StretchField<dim>>::create(stretch_name,
-                                                  "Solid/Actuation/Stretch field");
+      stretch_name  = prm.get("Stretch field");
+      isochoric     = (prm.get("Transverse stretch") == "isochoric");
+      stretch_field = PluginRegistry<StretchField<dim>>::create(
+        stretch_name, "Solid/Actuation/Stretch field");
       const std::string direction_name = prm.get("Direction field");
-      direction_field =
-        PluginRegistry<DirectionField<dim>>::create(direction_name,
-                                                    "Solid/Actuation/Direction field");
+      direction_field = PluginRegistry<DirectionField<dim>>::create(
+        direction_name, "Solid/Actuation/Direction field");
       prm.enter_subsection("Stretch fields");
       prm.enter_subsection(stretch_name);
       stretch_field->parse_parameters(prm);
@@ -80,7 +79,7 @@ namespace fdas
     ActiveStrainValue<dim>
     ActiveStrain<dim>::compose(const double                  stretch,
                                const dealii::Tensor<1, dim> &a,
-                               const bool                    isochoric_transverse)
+                               const bool isochoric_transverse)
     {
       AssertThrow(stretch > 0,
                   dealii::ExcMessage("active stretch must be positive, got " +
@@ -94,8 +93,8 @@ namespace fdas
       for (unsigned int i = 0; i < dim; ++i)
         for (unsigned int j = 0; j < dim; ++j)
           {
-            const double aa = a[i] * a[j];
-            const double id = (i == j ? 1. : 0.);
+            const double aa    = a[i] * a[j];
+            const double id    = (i == j ? 1. : 0.);
             v.Fa[i][j]         = stretch * aa + transverse * (id - aa);
             v.Fa_inverse[i][j] = aa / stretch + (id - aa) / transverse;
           }

@@ -20,15 +20,16 @@ namespace fdas
       dealii::ParameterHandler &prm)
     {
       using namespace dealii;
-      prm.declare_entry("Profile",
-                        "sinusoidal",
-                        Patterns::Selection("constant|sinusoidal"),
-                        "Time profile g(t) of lambda_a = 1 - alpha g(t) "
-                        "exp(-distance/d0): constant (Eq. 18, g = 1) or "
-                        "sinusoidal (Eq. 19, g = |sin(2 pi t/T)|; the paper's "
-                        "alpha sin(2 pi t/T) would be an expansion in the second "
-                        "half period, whereas Fig. 3b has each surface contract "
-                        "in its own half period, hence |sin|).");
+      prm.declare_entry(
+        "Profile",
+        "sinusoidal",
+        Patterns::Selection("constant|sinusoidal"),
+        "Time profile g(t) of lambda_a = 1 - alpha g(t) "
+        "exp(-distance/d0): constant (Eq. 18, g = 1) or "
+        "sinusoidal (Eq. 19, g = |sin(2 pi t/T)|; the paper's "
+        "alpha sin(2 pi t/T) would be an expansion in the second "
+        "half period, whereas Fig. 3b has each surface contract "
+        "in its own half period, hence |sin|).");
       prm.declare_entry("Amplitude",
                         "0.15",
                         Patterns::Double(0, 1),
@@ -44,11 +45,12 @@ namespace fdas
                         "Fraction f of the body length (from s = 0, the head) "
                         "that stays passive; the active segment starts at "
                         "s = f * length.");
-      prm.declare_entry("Active length",
-                        "0.4",
-                        Patterns::Double(0),
-                        "Length delta (absolute, along s) of the active segment "
-                        "f * length <= s <= f * length + delta.");
+      prm.declare_entry(
+        "Active length",
+        "0.4",
+        Patterns::Double(0),
+        "Length delta (absolute, along s) of the active segment "
+        "f * length <= s <= f * length + delta.");
       prm.declare_entry("Decay length",
                         "-1",
                         Patterns::Double(-1),
@@ -63,15 +65,16 @@ namespace fdas
                         "of each period; top or bottom = that surface only, "
                         "timed by 'Single surface timing'. For a bell, bottom "
                         "is the inner (subumbrellar) surface.");
-      prm.declare_entry("Single surface timing",
-                        "always",
-                        Patterns::Selection("always|first half period"),
-                        "For Surfaces = top or bottom: always = contract at all "
-                        "times (g = 1, or |sin(2 pi t/T)|: the vacuum studies, "
-                        "Figs. 7-9); first half period = contract in [0, T/2) "
-                        "and relax (lambda_a = 1) in [T/2, T) of each period "
-                        "(the bell's power and recovery strokes, Fig. 12). "
-                        "Ignored for alternating.");
+      prm.declare_entry(
+        "Single surface timing",
+        "always",
+        Patterns::Selection("always|first half period"),
+        "For Surfaces = top or bottom: always = contract at all "
+        "times (g = 1, or |sin(2 pi t/T)|: the vacuum studies, "
+        "Figs. 7-9); first half period = contract in [0, T/2) "
+        "and relax (lambda_a = 1) in [T/2, T) of each period "
+        "(the bell's power and recovery strokes, Fig. 12). "
+        "Ignored for alternating.");
       prm.declare_entry("Switch-on time",
                         "0",
                         Patterns::Double(0),
@@ -139,9 +142,8 @@ namespace fdas
             break;
         }
 
-      const double g = sinusoidal ? std::abs(std::sin(2 * M_PI * phase)) : 1.;
-      const double d0 =
-        decay_length > 0 ? decay_length : body.thickness / 3.;
+      const double g  = sinusoidal ? std::abs(std::sin(2 * M_PI * phase)) : 1.;
+      const double d0 = decay_length > 0 ? decay_length : body.thickness / 3.;
       // Clamped: round-off may put a surface point slightly outside [0, h].
       const double distance =
         std::max(0., top ? body.thickness - body.zeta : body.zeta);

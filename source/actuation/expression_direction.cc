@@ -19,13 +19,14 @@ namespace fdas
     ExpressionDirection<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
       using namespace dealii;
-      prm.declare_entry("Function expression",
-                        dim == 2 ? "1; 0" : "1; 0; 0",
-                        Patterns::Anything(),
-                        "dim expressions separated by ';' for the components "
-                        "of the direction, in the reference coordinates x, y"
-                        " (2D) or x, y, z (3D) (muparser syntax); normalized at "
-                        "each point, must not vanish anywhere on the body.");
+      prm.declare_entry(
+        "Function expression",
+        dim == 2 ? "1; 0" : "1; 0; 0",
+        Patterns::Anything(),
+        "dim expressions separated by ';' for the components "
+        "of the direction, in the reference coordinates x, y"
+        " (2D) or x, y, z (3D) (muparser syntax); normalized at "
+        "each point, must not vanish anywhere on the body.");
       prm.declare_entry("Function constants",
                         "",
                         Patterns::Anything(),
@@ -94,7 +95,8 @@ namespace fdas
   } // namespace Actuation
 } // namespace fdas
 
-FDAS_REGISTER_DIRECTION_FIELD(fdas::Actuation::ExpressionDirection,
-                              "expression",
-                              "A direction given by dim expressions in x, y, z, "
-                              "normalized at each point.")
+FDAS_REGISTER_DIRECTION_FIELD(
+  fdas::Actuation::ExpressionDirection,
+  "expression",
+  "A direction given by dim expressions in x, y, z, "
+  "normalized at each point.")

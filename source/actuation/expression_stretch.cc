@@ -19,13 +19,14 @@ namespace fdas
     ExpressionStretch<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
       using namespace dealii;
-      prm.declare_entry("Function expression",
-                        "1",
-                        Patterns::Anything(),
-                        "lambda_a as an expression in the reference coordinates "
-                        "x, y (2D) or x, y, z (3D) and the time t (muparser "
-                        "syntax); must be positive on the body at all times "
-                        "(< 1 contracts, 1 is passive).");
+      prm.declare_entry(
+        "Function expression",
+        "1",
+        Patterns::Anything(),
+        "lambda_a as an expression in the reference coordinates "
+        "x, y (2D) or x, y, z (3D) and the time t (muparser "
+        "syntax); must be positive on the body at all times "
+        "(< 1 contracts, 1 is passive).");
       prm.declare_entry("Function constants",
                         "",
                         Patterns::Anything(),
@@ -40,9 +41,10 @@ namespace fdas
     {
       const auto constants =
         parse_function_constants(prm.get("Function constants"),
-                                 expression_stretch_path + "Function constants");
+                                 expression_stretch_path +
+                                   "Function constants");
       const std::string text = prm.get("Function expression");
-      function = std::make_unique<dealii::FunctionParser<dim>>(1);
+      function               = std::make_unique<dealii::FunctionParser<dim>>(1);
       try
         {
           function->initialize(

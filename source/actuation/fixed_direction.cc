@@ -56,8 +56,8 @@ namespace fdas
       else
         {
           const double angle = prm.get_double("Angle") * M_PI / 180.;
-          a[0]       = std::cos(angle);
-          a[dim - 1] = std::sin(angle); // e_y in 2D, e_z in 3D
+          a[0]               = std::cos(angle);
+          a[dim - 1]         = std::sin(angle); // e_y in 2D, e_z in 3D
         }
     }
 

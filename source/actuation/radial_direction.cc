@@ -16,32 +16,32 @@ namespace fdas
                         "A point on the axis (3D) or the centre (2D); dim "
                         "comma-separated values.");
       if (dim == 3)
-        prm.declare_entry("Axis direction",
-                          "0, 1, 0",
-                          Patterns::List(Patterns::Double(), 3, 3),
-                          "Direction of the axis (3 values, nonzero; normalized "
-                          "here). The default is the y axis, the axis of the "
-                          "'disk' and 'bell' geometries.");
-      prm.declare_entry("Project onto body surface",
-                        "true",
-                        Patterns::Bool(),
-                        "If true and the geometry provides a body normal, the "
-                        "direction is projected onto the plane perpendicular to "
-                        "it (tangent to the mid-surface: meridional on a bell).");
+        prm.declare_entry(
+          "Axis direction",
+          "0, 1, 0",
+          Patterns::List(Patterns::Double(), 3, 3),
+          "Direction of the axis (3 values, nonzero; normalized "
+          "here). The default is the y axis, the axis of the "
+          "'disk' and 'bell' geometries.");
+      prm.declare_entry(
+        "Project onto body surface",
+        "true",
+        Patterns::Bool(),
+        "If true and the geometry provides a body normal, the "
+        "direction is projected onto the plane perpendicular to "
+        "it (tangent to the mid-surface: meridional on a bell).");
     }
 
     template <int dim>
     void
     RadialDirection<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      axis_point = get_point<dim>(prm, "Axis point", path + "Axis point");
+      axis_point     = get_point<dim>(prm, "Axis point", path + "Axis point");
       axis_direction = dealii::Tensor<1, 3>();
       if (dim == 3)
         {
-          const auto v = get_double_list(prm,
-                                         "Axis direction",
-                                         path + "Axis direction",
-                                         3);
+          const auto v =
+            get_double_list(prm, "Axis direction", path + "Axis direction", 3);
           for (unsigned int d = 0; d < 3; ++d)
             axis_direction[d] = v[d];
           if (!(axis_direction.norm() > 0))
@@ -57,7 +57,8 @@ namespace fdas
 
     template <int dim>
     dealii::Tensor<1, dim>
-    RadialDirection<dim>::perpendicular_offset(const dealii::Point<dim> &X) const
+    RadialDirection<dim>::perpendicular_offset(
+      const dealii::Point<dim> &X) const
     {
       dealii::Tensor<1, dim> r = X - axis_point;
       if (dim == 3)
@@ -81,8 +82,9 @@ namespace fdas
 
     template <int dim>
     dealii::Tensor<1, dim>
-    RadialDirection<dim>::project(const dealii::Tensor<1, dim>         &v,
-                                  const Geometry::BodyCoordinates<dim> &body) const
+    RadialDirection<dim>::project(
+      const dealii::Tensor<1, dim>         &v,
+      const Geometry::BodyCoordinates<dim> &body) const
     {
       const double nn = body.normal.norm();
       if (!project_onto_surface || nn == 0)
@@ -93,7 +95,8 @@ namespace fdas
 
     template <int dim>
     dealii::Tensor<1, dim>
-    RadialDirection<dim>::fallback(const Geometry::BodyCoordinates<dim> &body) const
+    RadialDirection<dim>::fallback(
+      const Geometry::BodyCoordinates<dim> &body) const
     {
       std::vector<dealii::Tensor<1, dim>> candidates = {body.tangent};
       for (unsigned int d = 0; d < dim; ++d)
@@ -129,8 +132,9 @@ namespace fdas
 
     template <int dim>
     dealii::Tensor<1, dim>
-    RadialDirection<dim>::direction(const dealii::Point<dim>             &X,
-                                    const Geometry::BodyCoordinates<dim> &body) const
+    RadialDirection<dim>::direction(
+      const dealii::Point<dim>             &X,
+      const Geometry::BodyCoordinates<dim> &body) const
     {
       const dealii::Tensor<1, dim> r  = perpendicular_offset(X);
       const dealii::Tensor<1, dim> rp = project(r, body);

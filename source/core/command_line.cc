@@ -9,7 +9,6 @@
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
-
 #include <fstream>
 #include <sstream>
 
@@ -20,16 +19,17 @@ namespace fdas
     void
     print_help(std::ostream &out)
     {
-      out << "fdas: fictitious domain / active strain fluid-structure interaction\n\n"
-             "usage:\n"
-             "  fdas SCENE.prm              run a scene (mpirun -np N fdas SCENE.prm for MPI)\n"
-             "  fdas --print-parameters     print every parameter with its default,\n"
-             "                              pattern and documentation\n"
-             "  fdas --help                 this text\n\n"
-             "Scenes ship in prm/ (quickstart.prm, paper/, benchmarks/); the dimension\n"
-             "is the scene's parameter 'Dimension'. Output goes to 'Output/Directory'\n"
-             "(statistics.txt, solid.pvd for ParaView). Exit codes: 0 success, 1 input\n"
-             "error, 2 numerical failure, 3 other error, 4 benchmark check failed.\n";
+      out
+        << "fdas: fictitious domain / active strain fluid-structure interaction\n\n"
+           "usage:\n"
+           "  fdas SCENE.prm              run a scene (mpirun -np N fdas SCENE.prm for MPI)\n"
+           "  fdas --print-parameters     print every parameter with its default,\n"
+           "                              pattern and documentation\n"
+           "  fdas --help                 this text\n\n"
+           "Scenes ship in prm/ (quickstart.prm, paper/, benchmarks/); the dimension\n"
+           "is the scene's parameter 'Dimension'. Output goes to 'Output/Directory'\n"
+           "(statistics.txt, solid.pvd for ParaView). Exit codes: 0 success, 1 input\n"
+           "error, 2 numerical failure, 3 other error, 4 benchmark check failed.\n";
     }
 
     // deal.II's exception text carries the library's file and line; keep the
@@ -39,8 +39,9 @@ namespace fdas
     {
       const std::string key = "Additional information:";
       const auto        pos = what.find(key);
-      std::string msg = (pos == std::string::npos) ? what : what.substr(pos + key.size());
-      const auto  st  = msg.find("Stacktrace:");
+      std::string       msg =
+        (pos == std::string::npos) ? what : what.substr(pos + key.size());
+      const auto st = msg.find("Stacktrace:");
       if (st != std::string::npos)
         msg = msg.substr(0, st);
       std::string out;
@@ -74,12 +75,14 @@ namespace fdas
             std::string        paragraph;
             while (std::getline(doc, paragraph))
               for (const auto &line :
-                   dealii::Utilities::break_text_into_lines(paragraph, 76 - indent.size()))
+                   dealii::Utilities::break_text_into_lines(paragraph,
+                                                            76 - indent.size()))
                 out << indent << "# " << line << '\n';
-            out << indent << "# Pattern: " << node.get<std::string>("pattern_description")
+            out << indent
+                << "# Pattern: " << node.get<std::string>("pattern_description")
                 << '\n'
-                << indent << "set " << name << " = " << node.get<std::string>("default_value")
-                << "\n\n";
+                << indent << "set " << name << " = "
+                << node.get<std::string>("default_value") << "\n\n";
           }
       for (const auto &[name, node] : tree)
         if (!(node.count("value") && node.count("pattern_description")))
@@ -107,7 +110,8 @@ namespace fdas
                    std::ostream                   &out,
                    std::ostream                   &err)
   {
-    const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    const bool root =
+      dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
     if (args.size() != 1 || args[0] == "--help" || args[0] == "-h")
       {
         if (root)
@@ -127,20 +131,25 @@ namespace fdas
             boost::property_tree::read_json(json, tree);
             if (root)
               {
-                out << "# fdas: every parameter with its documentation, pattern and default.\n"
-                       "# Plugin names come from the registries; each plugin has its own\n"
-                       "# subsection named after it. This listing is a valid .prm file.\n\n";
+                out
+                  << "# fdas: every parameter with its documentation, pattern and default.\n"
+                     "# Plugin names come from the registries; each plugin has its own\n"
+                     "# subsection named after it. This listing is a valid .prm file.\n\n";
                 print_tree(tree, out, "");
               }
             return 0;
           }
         if (!std::ifstream(arg))
-          throw InputError("(command line)",
-                           "cannot open the parameter file '" + arg +
-                             "'; give the path of a .prm file, e.g. prm/quickstart.prm");
+          throw InputError(
+            "(command line)",
+            "cannot open the parameter file '" + arg +
+              "'; give the path of a .prm file, e.g. prm/quickstart.prm");
         // First pass reads only the dimension; the second checks everything.
         dealii::ParameterHandler dim_prm;
-        dim_prm.declare_entry("Dimension", "2", dealii::Patterns::Integer(2, 3), "");
+        dim_prm.declare_entry("Dimension",
+                              "2",
+                              dealii::Patterns::Integer(2, 3),
+                              "");
         dim_prm.parse_input(arg, "", /*skip_undefined=*/true);
         if (dim_prm.get_integer("Dimension") == 2)
           run_scene<2>(arg);

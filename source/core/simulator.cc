@@ -1,7 +1,6 @@
+#include <deal.II/base/function_parser.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
-
-#include <deal.II/base/function_parser.h>
 
 #include <fdas/core/input_error.h>
 #include <fdas/core/simulator.h>
@@ -23,32 +22,41 @@ namespace fdas
                       "2",
                       Patterns::Integer(2, 3),
                       "Space dimension of the scene: 2 (plane strain) or 3.");
-    prm.declare_entry("End time", "1", Patterns::Double(0), "Final time of the run.");
-    prm.declare_entry("Time step", "1e-3", Patterns::Double(0),
-                      "Time step dt > 0: the fixed step, or with 'Fluid/CFL number' > 0 the "
-                      "largest step (the fluid then chooses dt = min(Time step, CFL number * h / "
-                      "sum max|u|)). This is the only time step of a scene: 'Fluid/Time step' "
-                      "is set from it and must be left at its default or equal to it.");
+    prm.declare_entry("End time",
+                      "1",
+                      Patterns::Double(0),
+                      "Final time of the run.");
+    prm.declare_entry(
+      "Time step",
+      "1e-3",
+      Patterns::Double(0),
+      "Time step dt > 0: the fixed step, or with 'Fluid/CFL number' > 0 the "
+      "largest step (the fluid then chooses dt = min(Time step, CFL number * h / "
+      "sum max|u|)). This is the only time step of a scene: 'Fluid/Time step' "
+      "is set from it and must be left at its default or equal to it.");
     prm.declare_entry("Enable solid",
                       "true",
                       Patterns::Bool(),
                       "Build the elastic solid (subsection Solid).");
-    prm.declare_entry("Enable fluid",
-                      "false",
-                      Patterns::Bool(),
-                      "Build the fluid (subsection Fluid) and the rigid bodies in it "
-                      "(subsection Rigid bodies). The coupling of the fluid with the elastic "
-                      "solid is not implemented yet: a scene enables one of the two.");
+    prm.declare_entry(
+      "Enable fluid",
+      "false",
+      Patterns::Bool(),
+      "Build the fluid (subsection Fluid) and the rigid bodies in it "
+      "(subsection Rigid bodies). The coupling of the fluid with the elastic "
+      "solid is not implemented yet: a scene enables one of the two.");
 
     prm.enter_subsection("Physics");
-    prm.declare_entry("Froude number",
-                      "0",
-                      Patterns::Double(0),
-                      "Fr = g L_c / U_c^2; 0 means no gravity (and no gravity terms).");
-    prm.declare_entry("Gravity direction",
-                      "0, -1, 0",
-                      Patterns::List(Patterns::Double(), 2, 3),
-                      "Direction of gravity (normalized; the first dim components are used).");
+    prm.declare_entry(
+      "Froude number",
+      "0",
+      Patterns::Double(0),
+      "Fr = g L_c / U_c^2; 0 means no gravity (and no gravity terms).");
+    prm.declare_entry(
+      "Gravity direction",
+      "0, -1, 0",
+      Patterns::List(Patterns::Double(), 2, 3),
+      "Direction of gravity (normalized; the first dim components are used).");
     prm.leave_subsection();
 
     prm.enter_subsection("Output");
@@ -63,10 +71,11 @@ namespace fdas
                       Patterns::Selection("quiet|normal"),
                       "quiet: only result lines and errors on the terminal "
                       "(tests); normal: header, progress lines, timing table.");
-    prm.declare_entry("Statistics interval",
-                      "1",
-                      Patterns::Integer(1),
-                      "Add a statistics row (and run postprocessors) every N steps.");
+    prm.declare_entry(
+      "Statistics interval",
+      "1",
+      Patterns::Integer(1),
+      "Add a statistics row (and run postprocessors) every N steps.");
     prm.declare_entry("Terminal interval",
                       "10",
                       Patterns::Integer(1),
@@ -77,16 +86,18 @@ namespace fdas
 
     Fluid::NavierStokesSolver<dim>::declare_parameters(prm);
     prm.enter_subsection("Fluid");
-    prm.declare_entry("Initial velocity",
-                      dim == 2 ? "0; 0" : "0; 0; 0",
-                      Patterns::Anything(),
-                      "Initial velocity u0(x, y, [z]) (dim expressions separated by ';', "
-                      "lab coordinates, pi known), sampled on the faces at t = 0.");
-    prm.declare_entry("Initial pressure",
-                      "0",
-                      Patterns::Anything(),
-                      "Pressure at t = -dt/2 (the incremental projection's start value), "
-                      "expression in x, y, [z].");
+    prm.declare_entry(
+      "Initial velocity",
+      dim == 2 ? "0; 0" : "0; 0; 0",
+      Patterns::Anything(),
+      "Initial velocity u0(x, y, [z]) (dim expressions separated by ';', "
+      "lab coordinates, pi known), sampled on the faces at t = 0.");
+    prm.declare_entry(
+      "Initial pressure",
+      "0",
+      Patterns::Anything(),
+      "Pressure at t = -dt/2 (the incremental projection's start value), "
+      "expression in x, y, [z].");
     prm.leave_subsection();
 
     prm.enter_subsection("Coupling");
@@ -94,11 +105,12 @@ namespace fdas
     prm.leave_subsection();
 
     prm.enter_subsection("Rigid bodies");
-    prm.declare_entry("Number of bodies",
-                      "0",
-                      Patterns::Integer(0, 4),
-                      "Rigid bodies with prescribed velocity in the fluid (direct forcing), "
-                      "described in subsections 'Body 1' ... 'Body 4'.");
+    prm.declare_entry(
+      "Number of bodies",
+      "0",
+      Patterns::Integer(0, 4),
+      "Rigid bodies with prescribed velocity in the fluid (direct forcing), "
+      "described in subsections 'Body 1' ... 'Body 4'.");
     for (unsigned int b = 1; b <= 4; ++b)
       {
         prm.enter_subsection("Body " + std::to_string(b));
@@ -129,7 +141,8 @@ namespace fdas
     end_time = prm.get_double("End time");
     dt       = prm.get_double("Time step");
     if (!(dt > 0))
-      throw InputError("Time step", "must be positive, got " + prm.get("Time step"));
+      throw InputError("Time step",
+                       "must be positive, got " + prm.get("Time step"));
     if (dt > end_time && end_time > 0)
       throw InputError("Time step",
                        "is larger than 'End time' (" + prm.get("End time") +
@@ -174,15 +187,17 @@ namespace fdas
     const bool want_solid = prm.get_bool("Enable solid");
     const bool want_fluid = prm.get_bool("Enable fluid");
     if (!want_solid && !want_fluid)
-      throw InputError("Enable fluid",
-                       "the scene enables neither the solid ('Enable solid = false') nor "
-                       "the fluid; set 'Enable solid = true' or 'Enable fluid = true'");
+      throw InputError(
+        "Enable fluid",
+        "the scene enables neither the solid ('Enable solid = false') nor "
+        "the fluid; set 'Enable solid = true' or 'Enable fluid = true'");
     if (want_solid && want_fluid)
-      throw InputError("Enable solid",
-                       "'Enable solid = true' together with 'Enable fluid = true' needs the "
-                       "coupling of the elastic solid with the fluid, which is not implemented "
-                       "yet; set 'Enable solid = false' (fluid with rigid bodies) or "
-                       "'Enable fluid = false' (solid in vacuum)");
+      throw InputError(
+        "Enable solid",
+        "'Enable solid = true' together with 'Enable fluid = true' needs the "
+        "coupling of the elastic solid with the fluid, which is not implemented "
+        "yet; set 'Enable solid = false' (fluid with rigid bodies) or "
+        "'Enable fluid = false' (solid in vacuum)");
     step_size = dt;
 
     if (want_solid)
@@ -196,9 +211,10 @@ namespace fdas
     const unsigned int n_bodies = prm.get_integer("Number of bodies");
     prm.leave_subsection();
     if (!want_fluid && n_bodies > 0)
-      throw InputError("Rigid bodies/Number of bodies",
-                       "rigid bodies are obstacles in the fluid; set 'Enable fluid = true' "
-                       "or 'Number of bodies = 0'");
+      throw InputError(
+        "Rigid bodies/Number of bodies",
+        "rigid bodies are obstacles in the fluid; set 'Enable fluid = true' "
+        "or 'Number of bodies = 0'");
 
     if (want_fluid)
       {
@@ -206,11 +222,12 @@ namespace fdas
         prm.enter_subsection("Fluid");
         const double fluid_dt = prm.get_double("Time step");
         if (fluid_dt != 1e-3 && std::abs(fluid_dt - dt) > 1e-12 * dt)
-          throw InputError("Fluid/Time step",
-                           "= " + prm.get("Time step") + " contradicts the top-level 'Time step' = " +
-                             short_string(dt) +
-                             "; the scene's time step is the top-level one (the largest step with "
-                             "'Fluid/CFL number' > 0): remove 'Fluid/Time step' or make them equal");
+          throw InputError(
+            "Fluid/Time step",
+            "= " + prm.get("Time step") +
+              " contradicts the top-level 'Time step' = " + short_string(dt) +
+              "; the scene's time step is the top-level one (the largest step with "
+              "'Fluid/CFL number' > 0): remove 'Fluid/Time step' or make them equal");
         {
           std::ostringstream s;
           s << std::setprecision(17) << dt;
@@ -223,7 +240,7 @@ namespace fdas
         fluid_solver = std::make_unique<Fluid::NavierStokesSolver<dim>>(comm);
         fluid_solver->parse_parameters(prm);
 
-        const std::string vars = (dim == 2 ? "x,y" : "x,y,z");
+        const std::string   vars = (dim == 2 ? "x,y" : "x,y,z");
         FunctionParser<dim> u0(dim), p0(1);
         try
           {
@@ -234,8 +251,9 @@ namespace fdas
         catch (...)
           {
             throw InputError("Fluid/Initial velocity",
-                             "cannot parse '" + initial_velocity + "' as " + std::to_string(dim) +
-                               " expressions in " + vars + " separated by ';'");
+                             "cannot parse '" + initial_velocity + "' as " +
+                               std::to_string(dim) + " expressions in " + vars +
+                               " separated by ';'");
           }
         try
           {
@@ -245,7 +263,8 @@ namespace fdas
         catch (...)
           {
             throw InputError("Fluid/Initial pressure",
-                             "cannot parse '" + initial_pressure + "' as an expression in " + vars);
+                             "cannot parse '" + initial_pressure +
+                               "' as an expression in " + vars);
           }
         fluid_solver->set_initial_velocity(u0);
         fluid_solver->set_initial_pressure(p0);
@@ -266,9 +285,12 @@ namespace fdas
         for (unsigned int b = 0; b < bodies.size(); ++b)
           for (unsigned int o = 0; o < b; ++o)
             if (bodies[o]->name() == bodies[b]->name())
-              throw InputError("Rigid bodies/Body " + std::to_string(b + 1) + "/Name",
-                               "'" + bodies[b]->name() + "' is also the name of body " +
-                                 std::to_string(o + 1) + "; names label the statistics columns");
+              throw InputError("Rigid bodies/Body " + std::to_string(b + 1) +
+                                 "/Name",
+                               "'" + bodies[b]->name() +
+                                 "' is also the name of body " +
+                                 std::to_string(o + 1) +
+                                 "; names label the statistics columns");
         for (auto &b : bodies)
           b->setup(*fluid_solver, kernel_name, comm);
       }
@@ -278,8 +300,9 @@ namespace fdas
       Utilities::split_string_list(prm.get("List of postprocessors"));
     for (const auto &name : postprocessor_names)
       {
-        postprocessors.push_back(PluginRegistry<Postprocess::Interface<dim>>::create(
-          name, "Postprocess/List of postprocessors"));
+        postprocessors.push_back(
+          PluginRegistry<Postprocess::Interface<dim>>::create(
+            name, "Postprocess/List of postprocessors"));
         prm.enter_subsection(name);
         postprocessors.back()->parse_parameters(prm);
         prm.leave_subsection();
@@ -305,19 +328,23 @@ namespace fdas
   Simulator<dim>::print_header() const
   {
     pcout << "fdas: " << dim << "D scene, "
-          << Utilities::MPI::n_mpi_processes(mpi_communicator) << " MPI rank(s)\n";
+          << Utilities::MPI::n_mpi_processes(mpi_communicator)
+          << " MPI rank(s)\n";
     if (solid_body)
       pcout << "  solid: " << solid_body->n_cells() << " cells, "
-            << solid_body->n_dofs() << " dofs; " << solid_body->description() << '\n';
+            << solid_body->n_dofs() << " dofs; " << solid_body->description()
+            << '\n';
     else
       pcout << "  solid: none\n";
     if (fluid_solver)
       {
         const auto &g = fluid_solver->grid();
-        pcout << "  fluid: Re = " << fluid_solver->reynolds_number() << ", grid ";
+        pcout << "  fluid: Re = " << fluid_solver->reynolds_number()
+              << ", grid ";
         for (unsigned int a = 0; a < dim; ++a)
           pcout << g.n_cells(a) << (a + 1 < dim ? " x " : "");
-        pcout << " = " << g.n_total_cells() << " cells, h = " << g.h() << ", box [";
+        pcout << " = " << g.n_total_cells() << " cells, h = " << g.h()
+              << ", box [";
         for (unsigned int a = 0; a < dim; ++a)
           pcout << g.origin()[a] << (a + 1 < dim ? ", " : "");
         pcout << "] + [";
@@ -330,7 +357,8 @@ namespace fdas
             const auto t = fluid_solver->boundary_type(f);
             pcout << ' ' << names[f] << ' '
                   << (t == Fluid::BoundaryType::periodic ? "periodic" :
-                      t == Fluid::BoundaryType::velocity ? "velocity" : "outflow")
+                      t == Fluid::BoundaryType::velocity ? "velocity" :
+                                                           "outflow")
                   << (f + 1 < 2 * dim ? "," : "");
           }
         pcout << "\n  rigid bodies: " << bodies.size();
@@ -342,7 +370,12 @@ namespace fdas
       }
     else
       pcout << "  fluid: none (solid-only scene)\n";
-    pcout << "  gravity: " << (gravity.norm() > 0 ? (fluid_solver ? "absorbed in the pressure (fluid of constant density)" : "on") : "off")
+    pcout << "  gravity: "
+          << (gravity.norm() > 0 ?
+                (fluid_solver ?
+                   "absorbed in the pressure (fluid of constant density)" :
+                   "on") :
+                "off")
           << "; dt = " << dt;
     if (fluid_solver)
       pcout << " (largest step; CFL-controlled if 'Fluid/CFL number' > 0)";
@@ -381,7 +414,7 @@ namespace fdas
   void
   Simulator<dim>::run_solid()
   {
-    Timer wall;
+    Timer              wall;
     const unsigned int n_steps =
       static_cast<unsigned int>(std::round(end_time / dt));
     postprocess();
@@ -402,12 +435,14 @@ namespace fdas
         if (current_step % terminal_interval == 0 || current_step == n_steps)
           {
             const double elapsed = wall.wall_time();
-            const double eta     = elapsed / current_step * (n_steps - current_step);
-            pcout << "step " << std::setw(6) << current_step << "  t = " << std::setw(9)
-                  << std::setprecision(5) << current_time << "  dt = " << dt
-                  << "  Newton " << solid_body->last_newton_iterations()
-                  << "  wall " << std::setprecision(3) << elapsed << " s  ETA "
-                  << eta << " s" << std::endl;
+            const double eta =
+              elapsed / current_step * (n_steps - current_step);
+            pcout << "step " << std::setw(6) << current_step
+                  << "  t = " << std::setw(9) << std::setprecision(5)
+                  << current_time << "  dt = " << dt << "  Newton "
+                  << solid_body->last_newton_iterations() << "  wall "
+                  << std::setprecision(3) << elapsed << " s  ETA " << eta
+                  << " s" << std::endl;
           }
       }
     finish(n_steps);
@@ -417,22 +452,23 @@ namespace fdas
   void
   Simulator<dim>::run_fluid()
   {
-    Timer wall;
+    Timer                           wall;
     Fluid::NavierStokesSolver<dim> &fluid = *fluid_solver;
-    const double tol = 1e-9 * std::max(dt, 1e-300);
+    const double                    tol   = 1e-9 * std::max(dt, 1e-300);
     postprocess();
     current_step = 0;
     last_step    = (end_time <= tol);
     while (!last_step)
       {
         ++current_step;
-        // Fixed steps land on the end time; a CFL-controlled run ends with the first
-        // step that reaches it (it may overshoot by less than one step). Never shorten
-        // a step to land exactly: the multiplier increment (u_s - u*(X))/dt divides the
-        // residual slip of the previous correction by dt, so a sliver of a step would
-        // put a spike into the body forces.
+        // Fixed steps land on the end time; a CFL-controlled run ends with the
+        // first step that reaches it (it may overshoot by less than one step).
+        // Never shorten a step to land exactly: the multiplier increment (u_s -
+        // u*(X))/dt divides the residual slip of the previous correction by dt,
+        // so a sliver of a step would put a spike into the body forces.
         const double remaining = end_time - current_time;
-        fluid.set_maximum_time_step(std::abs(remaining - dt) < 1e-8 * dt ? remaining : dt);
+        fluid.set_maximum_time_step(
+          std::abs(remaining - dt) < 1e-8 * dt ? remaining : dt);
         double divergence = 0;
         {
           TimerOutput::Scope t(timer, "fluid");
@@ -445,12 +481,14 @@ namespace fdas
           step_size  = fluid.step();
           divergence = fluid.relative_divergence();
         }
-        // A CFL-controlled step that collapses means the velocity is blowing up.
+        // A CFL-controlled step that collapses means the velocity is blowing
+        // up.
         if (step_size < 1e-4 * dt && end_time - fluid.time() > 1e-4 * dt)
           {
             std::ostringstream s;
-            s << "the CFL-controlled time step collapsed to " << step_size << " (1e-4 of 'Time step' = "
-              << dt << "; CFL " << fluid.cfl() << "): the velocity grows without bound. Refine the "
+            s << "the CFL-controlled time step collapsed to " << step_size
+              << " (1e-4 of 'Time step' = " << dt << "; CFL " << fluid.cfl()
+              << "): the velocity grows without bound. Refine the "
               << "grid, lower 'Fluid/CFL number', or check the boundary conditions (backflow at an "
               << "outflow face is a common cause).";
             throw NumericalError(current_step, fluid.time(), s.str());
@@ -475,13 +513,18 @@ namespace fdas
           {
             const double elapsed = wall.wall_time();
             const double eta =
-              current_time > 0 ? std::max(0.0, elapsed / current_time * (end_time - current_time)) : 0;
-            pcout << "step " << std::setw(6) << current_step << "  t = " << std::setw(9)
-                  << std::setprecision(5) << current_time << "  dt = " << std::setw(10)
-                  << step_size << "  CFL " << std::setw(6) << std::setprecision(3) << fluid.cfl()
-                  << "  div " << std::setw(9) << std::setprecision(2) << divergence
-                  << "  wall " << std::setprecision(3) << elapsed << " s  ETA " << eta << " s"
-                  << std::endl;
+              current_time > 0 ?
+                std::max(0.0,
+                         elapsed / current_time * (end_time - current_time)) :
+                0;
+            pcout << "step " << std::setw(6) << current_step
+                  << "  t = " << std::setw(9) << std::setprecision(5)
+                  << current_time << "  dt = " << std::setw(10) << step_size
+                  << "  CFL " << std::setw(6) << std::setprecision(3)
+                  << fluid.cfl() << "  div " << std::setw(9)
+                  << std::setprecision(2) << divergence << "  wall "
+                  << std::setprecision(3) << elapsed << " s  ETA " << eta
+                  << " s" << std::endl;
           }
       }
     finish(current_step);
@@ -513,7 +556,8 @@ namespace fdas
                 << solid_body->assembly_time << " s, linear solver "
                 << solid_body->linear_solver_time << " s\n";
         if (fluid_solver)
-          pcout << "\nfluid: " << n_steps << " steps to t = " << current_time << '\n';
+          pcout << "\nfluid: " << n_steps << " steps to t = " << current_time
+                << '\n';
         timer.print_summary();
       }
   }

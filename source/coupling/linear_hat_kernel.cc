@@ -19,4 +19,7 @@ namespace fdas
   } // namespace Coupling
 } // namespace fdas
 
-FDAS_REGISTER_DELTA_KERNEL(fdas::Coupling::LinearHatKernel, "linear hat", "Linear hat phi(r) = 1 - |r| (paper Eq. 11, bi/tri-linear interpolation).")
+FDAS_REGISTER_DELTA_KERNEL(
+  fdas::Coupling::LinearHatKernel,
+  "linear hat",
+  "Linear hat phi(r) = 1 - |r| (paper Eq. 11, bi/tri-linear interpolation).")

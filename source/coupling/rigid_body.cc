@@ -1,5 +1,6 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/utilities.h>
+
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
@@ -35,7 +36,9 @@ namespace fdas
       {
         const auto parts = Utilities::split_string_list(s);
         if (parts.size() != dim)
-          throw InputError(where, "needs " + std::to_string(dim) + " comma-separated numbers, got '" + s + "'");
+          throw InputError(where,
+                           "needs " + std::to_string(dim) +
+                             " comma-separated numbers, got '" + s + "'");
         Point<dim> p;
         for (unsigned int d = 0; d < dim; ++d)
           try
@@ -63,78 +66,124 @@ namespace fdas
     void
     RigidBody<dim>::declare_parameters(ParameterHandler &prm)
     {
-      prm.declare_entry("Name", "body", Patterns::Anything(),
-                        "Label of the body in the statistics columns, e.g. drag(NAME), c_D(NAME).");
-      prm.declare_entry("Shape", "disk", Patterns::Selection("disk|box"),
-                        "disk: a circle (2D) or a cylinder along z (3D; length 'Length') "
-                        "around 'Center' with radius 'Radius', meshed by "
-                        "GridGenerator::hyper_ball and refined; box: the box between 'Lower "
-                        "corner' and 'Upper corner', subdivided.");
-      prm.declare_entry("Center", dim == 2 ? "0, 0" : "0, 0, 0", Patterns::Anything(),
-                        "Centre of a disk / cylinder; the point about which the torque is reported "
-                        "(for a box too).");
-      prm.declare_entry("Radius", "0.5", Patterns::Double(0), "Radius of a disk / cylinder.");
-      prm.declare_entry("Length", "1", Patterns::Double(0),
-                        "3D disk: length of the cylinder along z (centred on 'Center').");
-      prm.declare_entry("Lower corner", dim == 2 ? "0, 0" : "0, 0, 0", Patterns::Anything(),
+      prm.declare_entry(
+        "Name",
+        "body",
+        Patterns::Anything(),
+        "Label of the body in the statistics columns, e.g. drag(NAME), c_D(NAME).");
+      prm.declare_entry(
+        "Shape",
+        "disk",
+        Patterns::Selection("disk|box"),
+        "disk: a circle (2D) or a cylinder along z (3D; length 'Length') "
+        "around 'Center' with radius 'Radius', meshed by "
+        "GridGenerator::hyper_ball and refined; box: the box between 'Lower "
+        "corner' and 'Upper corner', subdivided.");
+      prm.declare_entry(
+        "Center",
+        dim == 2 ? "0, 0" : "0, 0, 0",
+        Patterns::Anything(),
+        "Centre of a disk / cylinder; the point about which the torque is reported "
+        "(for a box too).");
+      prm.declare_entry("Radius",
+                        "0.5",
+                        Patterns::Double(0),
+                        "Radius of a disk / cylinder.");
+      prm.declare_entry(
+        "Length",
+        "1",
+        Patterns::Double(0),
+        "3D disk: length of the cylinder along z (centred on 'Center').");
+      prm.declare_entry("Lower corner",
+                        dim == 2 ? "0, 0" : "0, 0, 0",
+                        Patterns::Anything(),
                         "Box: lower corner.");
-      prm.declare_entry("Upper corner", dim == 2 ? "1, 1" : "1, 1, 1", Patterns::Anything(),
+      prm.declare_entry("Upper corner",
+                        dim == 2 ? "1, 1" : "1, 1, 1",
+                        Patterns::Anything(),
                         "Box: upper corner.");
-      prm.declare_entry("Marker spacing", "0.5", Patterns::Double(0.05, 2),
-                        "Largest cell size of the body mesh in units of the grid spacing h "
-                        "(the disk mesh is refined globally until it is reached).");
-      prm.declare_entry("Retraction", "0", Patterns::Double(0, 2),
-                        "Move the body's surface inwards by this many grid spacings h before "
-                        "placing the markers (radius R - r h; a box shrinks by r h on every side). "
-                        "The delta kernel smears the forcing about half its support beyond the "
-                        "outermost markers; retraction (Breugem 2012 uses 0.3 h) compensates the "
-                        "resulting thicker effective body. 0: markers up to the true surface.");
-      prm.declare_entry("Quadrature", "trapezoidal", Patterns::Selection("trapezoidal|gauss"),
-                        "Markers: trapezoidal = the mesh vertices with lumped weights (the "
-                        "paper's choice), gauss = the 2^dim Gauss points of every cell; weights JxW.");
-      prm.declare_entry("Velocity", dim == 2 ? "0; 0" : "0; 0; 0", Patterns::Anything(),
-                        "Prescribed velocity u_s(x, y, [z,] t) of the body (dim expressions separated "
-                        "by ';'); the markers move with it. 0 for a fixed obstacle.");
-      prm.declare_entry("Reference velocity", "1", Patterns::Double(0),
-                        "U_ref of the force coefficients c = 2 F / (U_ref^2 L_ref) (density 1).");
-      prm.declare_entry("Reference length", "1", Patterns::Double(0),
-                        "L_ref of the force coefficients (the diameter for a cylinder; in 3D "
-                        "the projected area is U_ref-independent: use L_ref = D * span).");
-      prm.declare_entry("Force scale", "1", Patterns::Double(0),
-                        "Factor applied to the drag, lift and torque columns (e.g. rho U^2 L to "
-                        "report N/m); the coefficients are not scaled.");
+      prm.declare_entry(
+        "Marker spacing",
+        "0.5",
+        Patterns::Double(0.05, 2),
+        "Largest cell size of the body mesh in units of the grid spacing h "
+        "(the disk mesh is refined globally until it is reached).");
+      prm.declare_entry(
+        "Retraction",
+        "0",
+        Patterns::Double(0, 2),
+        "Move the body's surface inwards by this many grid spacings h before "
+        "placing the markers (radius R - r h; a box shrinks by r h on every side). "
+        "The delta kernel smears the forcing about half its support beyond the "
+        "outermost markers; retraction (Breugem 2012 uses 0.3 h) compensates the "
+        "resulting thicker effective body. 0: markers up to the true surface.");
+      prm.declare_entry(
+        "Quadrature",
+        "trapezoidal",
+        Patterns::Selection("trapezoidal|gauss"),
+        "Markers: trapezoidal = the mesh vertices with lumped weights (the "
+        "paper's choice), gauss = the 2^dim Gauss points of every cell; weights JxW.");
+      prm.declare_entry(
+        "Velocity",
+        dim == 2 ? "0; 0" : "0; 0; 0",
+        Patterns::Anything(),
+        "Prescribed velocity u_s(x, y, [z,] t) of the body (dim expressions separated "
+        "by ';'); the markers move with it. 0 for a fixed obstacle.");
+      prm.declare_entry(
+        "Reference velocity",
+        "1",
+        Patterns::Double(0),
+        "U_ref of the force coefficients c = 2 F / (U_ref^2 L_ref) (density 1).");
+      prm.declare_entry(
+        "Reference length",
+        "1",
+        Patterns::Double(0),
+        "L_ref of the force coefficients (the diameter for a cylinder; in 3D "
+        "the projected area is U_ref-independent: use L_ref = D * span).");
+      prm.declare_entry(
+        "Force scale",
+        "1",
+        Patterns::Double(0),
+        "Factor applied to the drag, lift and torque columns (e.g. rho U^2 L to "
+        "report N/m); the coefficients are not scaled.");
     }
 
 
     template <int dim>
     void
-    RigidBody<dim>::parse_parameters(ParameterHandler &prm, const std::string &p)
+    RigidBody<dim>::parse_parameters(ParameterHandler  &prm,
+                                     const std::string &p)
     {
       path      = p;
       body_name = prm.get("Name");
-      if (body_name.empty() || body_name.find_first_of(" ()\t") != std::string::npos)
-        throw InputError(path + "/Name", "must be non-empty without spaces or parentheses, got '" +
-                                           body_name + "'");
+      if (body_name.empty() ||
+          body_name.find_first_of(" ()\t") != std::string::npos)
+        throw InputError(
+          path + "/Name",
+          "must be non-empty without spaces or parentheses, got '" + body_name +
+            "'");
       shape      = prm.get("Shape");
       quadrature = prm.get("Quadrature");
       center     = parse_point<dim>(prm.get("Center"), path + "/Center");
       radius     = prm.get_double("Radius");
       length     = prm.get_double("Length");
-      lower      = parse_point<dim>(prm.get("Lower corner"), path + "/Lower corner");
-      upper      = parse_point<dim>(prm.get("Upper corner"), path + "/Upper corner");
-      spacing    = prm.get_double("Marker spacing");
-      retraction = prm.get_double("Retraction");
+      lower = parse_point<dim>(prm.get("Lower corner"), path + "/Lower corner");
+      upper = parse_point<dim>(prm.get("Upper corner"), path + "/Upper corner");
+      spacing            = prm.get_double("Marker spacing");
+      retraction         = prm.get_double("Retraction");
       reference_velocity = prm.get_double("Reference velocity");
       reference_length   = prm.get_double("Reference length");
       the_force_scale    = prm.get_double("Force scale");
       if (!(reference_velocity > 0) || !(reference_length > 0))
-        throw InputError(path + "/Reference velocity", "reference velocity and length must be positive");
+        throw InputError(path + "/Reference velocity",
+                         "reference velocity and length must be positive");
       if (shape == "disk" && !(radius > 0))
         throw InputError(path + "/Radius", "must be positive");
       if (shape == "box")
         for (unsigned int d = 0; d < dim; ++d)
           if (!(upper[d] > lower[d]))
-            throw InputError(path + "/Upper corner", "must exceed 'Lower corner' in every component");
+            throw InputError(path + "/Upper corner",
+                             "must exceed 'Lower corner' in every component");
 
       const std::string expr = prm.get("Velocity");
       velocity_function      = std::make_unique<FunctionParser<dim>>(dim);
@@ -146,8 +195,10 @@ namespace fdas
         }
       catch (...)
         {
-          throw InputError(path + "/Velocity", "cannot parse '" + expr + "' as " + std::to_string(dim) +
-                                                 " expressions in " + vars(dim) + " separated by ';'");
+          throw InputError(path + "/Velocity",
+                           "cannot parse '" + expr + "' as " +
+                             std::to_string(dim) + " expressions in " +
+                             vars(dim) + " separated by ';'");
         }
       moving = false;
       for (const auto &s : Utilities::split_string_list(expr, ';'))
@@ -162,9 +213,9 @@ namespace fdas
                           const std::string                    &kernel_name,
                           const MPI_Comm                        comm)
     {
-      mpi_comm        = comm;
-      kernel          = kernel_name;
-      const double h  = fluid.grid().h();
+      mpi_comm            = comm;
+      kernel              = kernel_name;
+      const double h      = fluid.grid().h();
       const double target = spacing * h;
       const double r_eff  = radius - retraction * h;
       Point<dim>   lo_eff = lower, hi_eff = upper;
@@ -174,7 +225,8 @@ namespace fdas
           hi_eff[d] -= retraction * h;
         }
       if (shape == "disk" && !(r_eff > 0))
-        throw InputError(path + "/Retraction", "retracts the whole disk (R - r h <= 0)");
+        throw InputError(path + "/Retraction",
+                         "retracts the whole disk (R - r h <= 0)");
       if (shape == "box")
         for (unsigned int d = 0; d < dim; ++d)
           if (!(hi_eff[d] > lo_eff[d]))
@@ -192,11 +244,14 @@ namespace fdas
           else
             {
               Triangulation<2> disk, flat;
-              GridGenerator::hyper_ball(disk, Point<2>(center[0], center[1]), r_eff);
+              GridGenerator::hyper_ball(disk,
+                                        Point<2>(center[0], center[1]),
+                                        r_eff);
               while (cell_size(disk) > target)
                 disk.refine_global(1);
               GridGenerator::flatten_triangulation(disk, flat);
-              const unsigned int slices = std::max(2u, unsigned(std::ceil(length / target)) + 1);
+              const unsigned int slices =
+                std::max(2u, unsigned(std::ceil(length / target)) + 1);
               GridGenerator::extrude_triangulation(flat, slices, length, tria);
               Tensor<1, dim> shift;
               shift[2] = center[2] - 0.5 * length;
@@ -207,19 +262,24 @@ namespace fdas
         {
           std::vector<unsigned int> rep(dim);
           for (unsigned int d = 0; d < dim; ++d)
-            rep[d] = std::max(1u, unsigned(std::ceil((hi_eff[d] - lo_eff[d]) / target)));
+            rep[d] =
+              std::max(1u,
+                       unsigned(std::ceil((hi_eff[d] - lo_eff[d]) / target)));
           GridGenerator::subdivided_hyper_rectangle(tria, rep, lo_eff, hi_eff);
         }
 
       // Markers and weights.
       X.clear();
       JxW.clear();
-      const FE_Q<dim>   fe(1);
+      const FE_Q<dim>      fe(1);
       const MappingQ1<dim> mapping;
       if (quadrature == "gauss")
         {
           const QGauss<dim> q(2);
-          FEValues<dim>     fev(mapping, fe, q, update_quadrature_points | update_JxW_values);
+          FEValues<dim>     fev(mapping,
+                            fe,
+                            q,
+                            update_quadrature_points | update_JxW_values);
           for (const auto &cell : tria.active_cell_iterators())
             {
               fev.reinit(cell);
@@ -232,20 +292,26 @@ namespace fdas
         }
       else
         {
-          const QTrapezoid<dim> q;
-          FEValues<dim>         fev(mapping, fe, q, update_quadrature_points | update_JxW_values);
+          const QTrapezoid<dim>               q;
+          FEValues<dim>                       fev(mapping,
+                            fe,
+                            q,
+                            update_quadrature_points | update_JxW_values);
           std::map<unsigned int, std::size_t> marker_of_vertex;
           for (const auto &cell : tria.active_cell_iterators())
             {
               fev.reinit(cell);
               for (unsigned int i = 0; i < q.size(); ++i)
                 {
-                  // Trapezoidal points are the vertices; match them by position.
+                  // Trapezoidal points are the vertices; match them by
+                  // position.
                   unsigned int vi = numbers::invalid_unsigned_int;
                   for (const unsigned int v : cell->vertex_indices())
-                    if (cell->vertex(v).distance(fev.quadrature_point(i)) < 1e-10 * (h + radius))
+                    if (cell->vertex(v).distance(fev.quadrature_point(i)) <
+                        1e-10 * (h + radius))
                       vi = cell->vertex_index(v);
-                  AssertThrow(vi != numbers::invalid_unsigned_int, ExcInternalError());
+                  AssertThrow(vi != numbers::invalid_unsigned_int,
+                              ExcInternalError());
                   auto it = marker_of_vertex.find(vi);
                   if (it == marker_of_vertex.end())
                     {
@@ -259,39 +325,44 @@ namespace fdas
             }
         }
 
-      // Every marker's kernel support inside the grid (non-periodic axes), every
-      // marker inside the box (periodic axes).
+      // Every marker's kernel support inside the grid (non-periodic axes),
+      // every marker inside the box (periodic axes).
       KernelInterpolation<dim> probe;
       probe.select_kernel(kernel, "Coupling/Delta kernel");
       const double reach = 0.5 * probe.kernel().support() * h;
       const char  *axes  = "xyz";
       for (unsigned int a = 0; a < dim; ++a)
         {
-          const double lo = fluid.grid().origin()[a], hi = lo + fluid.grid().length(a);
-          const bool   periodic = fluid.boundary_type(2 * a) == Fluid::BoundaryType::periodic;
-          double       xmin = 1e300, xmax = -1e300;
+          const double lo = fluid.grid().origin()[a],
+                       hi = lo + fluid.grid().length(a);
+          const bool periodic =
+            fluid.boundary_type(2 * a) == Fluid::BoundaryType::periodic;
+          double xmin = 1e300, xmax = -1e300;
           for (const auto &x : X)
             {
               xmin = std::min(xmin, x[a]);
               xmax = std::max(xmax, x[a]);
             }
-          const std::string what = (shape == "disk" ? path + "/Center" : path + "/Lower corner");
+          const std::string what =
+            (shape == "disk" ? path + "/Center" : path + "/Lower corner");
           std::ostringstream s;
           s << std::setprecision(6);
           if (xmin < lo || xmax > hi)
             {
-              s << "body '" << body_name << "' extends over [" << xmin << ", " << xmax << "] along "
-                << axes[a] << ", outside the fluid grid [" << lo << ", " << hi
-                << "]; move it into the grid (Fluid/Grid).";
+              s << "body '" << body_name << "' extends over [" << xmin << ", "
+                << xmax << "] along " << axes[a] << ", outside the fluid grid ["
+                << lo << ", " << hi << "]; move it into the grid (Fluid/Grid).";
               throw InputError(what, s.str());
             }
           if (!periodic && (xmin - lo < reach || hi - xmax < reach))
             {
-              s << "body '" << body_name << "' extends over [" << xmin << ", " << xmax << "] along "
-                << axes[a] << ", closer to the non-periodic boundary of the grid [" << lo << ", " << hi
-                << "] than the support of the '" << kernel << "' kernel (" << reach
-                << "); keep it at least that far from the faces " << axes[a] << "- and " << axes[a]
-                << "+.";
+              s << "body '" << body_name << "' extends over [" << xmin << ", "
+                << xmax << "] along " << axes[a]
+                << ", closer to the non-periodic boundary of the grid [" << lo
+                << ", " << hi << "] than the support of the '" << kernel
+                << "' kernel (" << reach
+                << "); keep it at least that far from the faces " << axes[a]
+                << "- and " << axes[a] << "+.";
               throw InputError(what, s.str());
             }
         }
@@ -330,8 +401,9 @@ namespace fdas
     RigidBody<dim>::description() const
     {
       std::ostringstream s;
-      s << std::setprecision(4) << "rigid body '" << body_name << "': " << shape << ", " << X.size() << ' '
-        << quadrature << " markers, volume " << volume();
+      s << std::setprecision(4) << "rigid body '" << body_name << "': " << shape
+        << ", " << X.size() << ' ' << quadrature << " markers, volume "
+        << volume();
       if (retraction > 0)
         s << " (surface retracted by " << retraction << " h)";
       s << (moving ? ", prescribed motion" : ", fixed");
@@ -341,7 +413,9 @@ namespace fdas
 
     template <int dim>
     void
-    RigidBody<dim>::prescribed_velocity(const double t, std::vector<std::array<double, dim>> &us) const
+    RigidBody<dim>::prescribed_velocity(
+      const double                          t,
+      std::vector<std::array<double, dim>> &us) const
     {
       us.resize(X.size());
       if (!moving)
@@ -359,7 +433,8 @@ namespace fdas
 
     template <int dim>
     void
-    RigidBody<dim>::spread_multiplier(Fluid::NavierStokesSolver<dim> &fluid) const
+    RigidBody<dim>::spread_multiplier(
+      Fluid::NavierStokesSolver<dim> &fluid) const
     {
       for (unsigned int c = 0; c < dim; ++c)
         interp[c].spread(lambda[c], JxW, fluid.body_force(c));
@@ -368,7 +443,8 @@ namespace fdas
 
     template <int dim>
     void
-    RigidBody<dim>::correct(Fluid::NavierStokesSolver<dim> &fluid, const double dt)
+    RigidBody<dim>::correct(Fluid::NavierStokesSolver<dim> &fluid,
+                            const double                    dt)
     {
       std::vector<std::array<double, dim>> us;
       prescribed_velocity(fluid.time(), us);
@@ -411,12 +487,12 @@ namespace fdas
         }
       if (!have_momentum)
         {
-          momentum_old = momentum;
-          angular_old  = angular;
+          momentum_old  = momentum;
+          angular_old   = angular;
           have_momentum = true;
         }
-      the_force  = -lambda_sum + (momentum - momentum_old) / dt;
-      the_torque = -lambda_moment + (angular - angular_old) / dt;
+      the_force    = -lambda_sum + (momentum - momentum_old) / dt;
+      the_torque   = -lambda_moment + (angular - angular_old) / dt;
       momentum_old = momentum;
       angular_old  = angular;
 

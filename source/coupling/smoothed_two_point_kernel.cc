@@ -23,4 +23,7 @@ namespace fdas
   } // namespace Coupling
 } // namespace fdas
 
-FDAS_REGISTER_DELTA_KERNEL(fdas::Coupling::SmoothedTwoPointKernel, "smoothed 2-point", "Smoothed 2-point kernel (paper Eq. 17), the quadratic B-spline: 3/4 - r^2 for |r| <= 1/2, (3/2 - |r|)^2 / 2 for 1/2 <= |r| <= 3/2.")
+FDAS_REGISTER_DELTA_KERNEL(
+  fdas::Coupling::SmoothedTwoPointKernel,
+  "smoothed 2-point",
+  "Smoothed 2-point kernel (paper Eq. 17), the quadratic B-spline: 3/4 - r^2 for |r| <= 1/2, (3/2 - |r|)^2 / 2 for 1/2 <= |r| <= 3/2.")

@@ -4,9 +4,8 @@
 #include <fdas/core/input_error.h>
 #include <fdas/fluid/grid.h>
 
-#include <fftw3-mpi.h>
-
 #include <cmath>
+#include <fftw3-mpi.h>
 #include <sstream>
 
 namespace fdas
@@ -18,22 +17,27 @@ namespace fdas
     Grid<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
       using namespace dealii;
-      prm.declare_entry("Lower corner",
-                        dim == 2 ? "0, 0" : "0, 0, 0",
-                        Patterns::List(Patterns::Double(), dim, dim),
-                        "Lab-frame position of the lower corner of the fluid box "
-                        "at time 0 (it moves with the frame velocity).");
-      prm.declare_entry("Box size",
-                        dim == 2 ? "1, 1" : "1, 1, 1",
-                        Patterns::List(Patterns::Double(0, Patterns::Double::max_double_value), dim, dim),
-                        "Side lengths of the fluid box. Every side must be a whole "
-                        "multiple of the grid spacing h = (side along x) / (Cells along x).");
-      prm.declare_entry("Cells along x",
-                        "64",
-                        Patterns::Integer(2),
-                        "Number of cells along x; fixes the uniform spacing h used "
-                        "along every axis. Powers of two (times small primes) make "
-                        "the FFTs fastest.");
+      prm.declare_entry(
+        "Lower corner",
+        dim == 2 ? "0, 0" : "0, 0, 0",
+        Patterns::List(Patterns::Double(), dim, dim),
+        "Lab-frame position of the lower corner of the fluid box "
+        "at time 0 (it moves with the frame velocity).");
+      prm.declare_entry(
+        "Box size",
+        dim == 2 ? "1, 1" : "1, 1, 1",
+        Patterns::List(Patterns::Double(0, Patterns::Double::max_double_value),
+                       dim,
+                       dim),
+        "Side lengths of the fluid box. Every side must be a whole "
+        "multiple of the grid spacing h = (side along x) / (Cells along x).");
+      prm.declare_entry(
+        "Cells along x",
+        "64",
+        Patterns::Integer(2),
+        "Number of cells along x; fixes the uniform spacing h used "
+        "along every axis. Powers of two (times small primes) make "
+        "the FFTs fastest.");
     }
 
 
@@ -67,11 +71,13 @@ namespace fdas
                           const std::string            &path)
     {
       if (n_cells_x < 2)
-        throw InputError(path + "/Cells along x", "need at least 2 cells along x.");
+        throw InputError(path + "/Cells along x",
+                         "need at least 2 cells along x.");
       for (unsigned int a = 0; a < dim; ++a)
         if (!(size[a] > 0))
-          throw InputError(path + "/Box size", "every side length must be positive.");
-      spacing = size[0] / n_cells_x;
+          throw InputError(path + "/Box size",
+                           "every side length must be positive.");
+      spacing  = size[0] / n_cells_x;
       cells[0] = n_cells_x;
       for (unsigned int a = 1; a < dim; ++a)
         {
@@ -83,8 +89,8 @@ namespace fdas
               std::ostringstream s;
               s.precision(12);
               s << "side " << a << " has length " << size[a]
-                << ", which is not a whole multiple of the grid spacing h = " << spacing
-                << " (ratio " << ratio
+                << ", which is not a whole multiple of the grid spacing h = "
+                << spacing << " (ratio " << ratio
                 << "); the grid must have equal spacing in every direction. Change "
                    "'Box size' or 'Cells along x' so that every side is an integer "
                    "number (>= 2) of cells of size h.";
@@ -97,7 +103,8 @@ namespace fdas
       // Slab decomposition along the last axis as FFTW-MPI would choose it.
       int mpi_initialized = 0;
       MPI_Initialized(&mpi_initialized);
-      n_mpi_ranks = mpi_initialized ? dealii::Utilities::MPI::n_mpi_processes(comm) : 1;
+      n_mpi_ranks =
+        mpi_initialized ? dealii::Utilities::MPI::n_mpi_processes(comm) : 1;
       local_begin = 0;
       local_end   = cells[dim - 1];
       if (n_mpi_ranks > 1)
@@ -112,7 +119,8 @@ namespace fdas
           for (unsigned int a = 0; a < dim; ++a)
             n[a] = cells[dim - 1 - a];
           ptrdiff_t local_n0 = 0, local_0_start = 0;
-          fftw_mpi_local_size_many(dim, n, 1, FFTW_MPI_DEFAULT_BLOCK, comm, &local_n0, &local_0_start);
+          fftw_mpi_local_size_many(
+            dim, n, 1, FFTW_MPI_DEFAULT_BLOCK, comm, &local_n0, &local_0_start);
           local_begin = local_0_start;
           local_end   = local_0_start + local_n0;
         }
@@ -121,27 +129,32 @@ namespace fdas
 
     template <int dim>
     Lattice<dim>
-    Grid<dim>::lattice(const unsigned int c, const std::array<bool, dim> &periodic) const
+    Grid<dim>::lattice(const unsigned int           c,
+                       const std::array<bool, dim> &periodic) const
     {
       Lattice<dim> L;
-      L.h       = spacing;
-      L.n_ghost = n_ghost;
+      L.h                = spacing;
+      L.n_ghost          = n_ghost;
       std::size_t stride = 1;
       for (unsigned int a = 0; a < dim; ++a)
         {
-          const bool face    = (a == c);
-          const bool slab    = (a == dim - 1);
-          const unsigned int n_local = slab ? local_end - local_begin : cells[a];
+          const bool         face = (a == c);
+          const bool         slab = (a == dim - 1);
+          const unsigned int n_local =
+            slab ? local_end - local_begin : cells[a];
           L.n_stored[a]      = n_local + (face ? 1 : 0) + 2 * n_ghost;
           L.first_index[a]   = slab ? int(local_begin) : 0;
           const int n_points = cells[a] + (face ? 1 : 0);
           L.n_global[a]      = n_points;
-          L.owned_begin[a]   = (slab && local_begin > 0) ? int(local_begin) : -int(n_ghost);
-          L.owned_end[a]     = (slab && local_end < cells[a]) ? int(local_end) : n_points + int(n_ghost);
-          L.stride[a]        = stride;
-          stride            *= L.n_stored[a];
-          L.period[a]        = periodic[a] ? cells[a] : 0;
-          L.first_point[a]   = lower_corner[a] + (face ? 0.0 : 0.5 * spacing);
+          L.owned_begin[a] =
+            (slab && local_begin > 0) ? int(local_begin) : -int(n_ghost);
+          L.owned_end[a] = (slab && local_end < cells[a]) ?
+                             int(local_end) :
+                             n_points + int(n_ghost);
+          L.stride[a]    = stride;
+          stride *= L.n_stored[a];
+          L.period[a]      = periodic[a] ? cells[a] : 0;
+          L.first_point[a] = lower_corner[a] + (face ? 0.0 : 0.5 * spacing);
         }
       return L;
     }

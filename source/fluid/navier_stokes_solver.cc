@@ -18,7 +18,9 @@ namespace fdas
       // Calls f(l) for every logical multi-index in [lo, hi), x fastest.
       template <int dim, typename F>
       inline void
-      for_range(const std::array<int, dim> &lo, const std::array<int, dim> &hi, F &&f)
+      for_range(const std::array<int, dim> &lo,
+                const std::array<int, dim> &hi,
+                F                         &&f)
       {
         std::array<int, dim> l;
         if constexpr (dim == 2)
@@ -37,12 +39,15 @@ namespace fdas
       }
 
       // Calls f(l, count) for every row along x of [lo, hi): l is the row's
-      // first index; every lattice has stride 1 along x, so the row is contiguous.
+      // first index; every lattice has stride 1 along x, so the row is
+      // contiguous.
       template <int dim, typename F>
       inline void
-      for_rows(const std::array<int, dim> &lo, const std::array<int, dim> &hi, F &&f)
+      for_rows(const std::array<int, dim> &lo,
+               const std::array<int, dim> &hi,
+               F                         &&f)
       {
-        std::array<int, dim> l = lo;
+        std::array<int, dim> l     = lo;
         const int            count = hi[0] - lo[0];
         if constexpr (dim == 2)
           {
@@ -70,10 +75,12 @@ namespace fdas
             lo[a] = L.first_index[a] - int(L.n_ghost);
             hi[a] = L.first_index[a] + int(L.n_stored[a]) - int(L.n_ghost);
           }
-        lo[d] = 0;
-        hi[d] = 1;
+        lo[d]            = 0;
+        hi[d]            = 1;
         std::size_t line = 0;
-        for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) { f(line++, L.index(l), l); });
+        for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) {
+          f(line++, L.index(l), l);
+        });
       }
 
       const char *axis_names = "xyz";
@@ -105,7 +112,8 @@ namespace fdas
     std::string
     NavierStokesSolver<dim>::face_name(const unsigned int f) const
     {
-      return std::string("Boundary ") + axis_names[f / 2] + (f % 2 == 0 ? "-" : "+");
+      return std::string("Boundary ") + axis_names[f / 2] +
+             (f % 2 == 0 ? "-" : "+");
     }
 
 
@@ -116,43 +124,74 @@ namespace fdas
       using namespace dealii;
       prm.enter_subsection("Fluid");
       {
-        prm.declare_entry("Reynolds number", "100", Patterns::Double(0, Patterns::Double::max_double_value),
-                          "Re = U_c L_c / nu; the nondimensional viscosity is 1/Re.");
-        prm.declare_entry("Time step", "0.001", Patterns::Double(0, Patterns::Double::max_double_value),
-                          "Step size; with 'CFL number' > 0 the largest step allowed.");
-        prm.declare_entry("CFL number", "0", Patterns::Double(0, 2),
-                          "If > 0, choose dt = min(Time step, CFL number * h / sum_a max|u_a - U_a|) "
-                          "every step; 0 keeps the step fixed.");
-        prm.declare_entry("Maximum CFL", "0.6", Patterns::Double(0, 2),
-                          "Stability bound of the explicit (Adams-Bashforth 2) convection: a step "
-                          "whose CFL number dt * sum_a max|u_a - U_a| / h exceeds it stops the run "
-                          "with a NumericalError.");
-        prm.declare_entry("Frame velocity", expression_default(dim), Patterns::Anything(),
-                          "Velocity U(t) of the moving frame (dim expressions in t separated by "
-                          "';'); the grid origin moves by U dt per step and the convecting "
-                          "velocity is u - U. The coupling replaces it by the body's velocity.");
-        prm.declare_entry("Body force", expression_default(dim), Patterns::Anything(),
-                          "Body force f(x, y, [z,] t) per unit mass (dim expressions separated by "
-                          "';'), e.g. a pressure-gradient drive; added to the spread multiplier.");
-        prm.declare_entry("FFTW planning", "measure", Patterns::Selection("estimate|measure"),
-                          "FFTW planner effort for the plans made once at start-up.");
-        prm.declare_entry("FFTW threads", "1", Patterns::Integer(1, 256),
-                          "Threads for the FFTW transforms (on one machine two threads beat two "
-                          "MPI ranks, see DESIGN.md).");
+        prm.declare_entry(
+          "Reynolds number",
+          "100",
+          Patterns::Double(0, Patterns::Double::max_double_value),
+          "Re = U_c L_c / nu; the nondimensional viscosity is 1/Re.");
+        prm.declare_entry(
+          "Time step",
+          "0.001",
+          Patterns::Double(0, Patterns::Double::max_double_value),
+          "Step size; with 'CFL number' > 0 the largest step allowed.");
+        prm.declare_entry(
+          "CFL number",
+          "0",
+          Patterns::Double(0, 2),
+          "If > 0, choose dt = min(Time step, CFL number * h / sum_a max|u_a - U_a|) "
+          "every step; 0 keeps the step fixed.");
+        prm.declare_entry(
+          "Maximum CFL",
+          "0.6",
+          Patterns::Double(0, 2),
+          "Stability bound of the explicit (Adams-Bashforth 2) convection: a step "
+          "whose CFL number dt * sum_a max|u_a - U_a| / h exceeds it stops the run "
+          "with a NumericalError.");
+        prm.declare_entry(
+          "Frame velocity",
+          expression_default(dim),
+          Patterns::Anything(),
+          "Velocity U(t) of the moving frame (dim expressions in t separated by "
+          "';'); the grid origin moves by U dt per step and the convecting "
+          "velocity is u - U. The coupling replaces it by the body's velocity.");
+        prm.declare_entry(
+          "Body force",
+          expression_default(dim),
+          Patterns::Anything(),
+          "Body force f(x, y, [z,] t) per unit mass (dim expressions separated by "
+          "';'), e.g. a pressure-gradient drive; added to the spread multiplier.");
+        prm.declare_entry(
+          "FFTW planning",
+          "measure",
+          Patterns::Selection("estimate|measure"),
+          "FFTW planner effort for the plans made once at start-up.");
+        prm.declare_entry(
+          "FFTW threads",
+          "1",
+          Patterns::Integer(1, 256),
+          "Threads for the FFTW transforms (on one machine two threads beat two "
+          "MPI ranks, see DESIGN.md).");
         prm.enter_subsection("Grid");
         Grid<dim>::declare_parameters(prm);
         prm.leave_subsection();
         for (unsigned int f = 0; f < 2 * dim; ++f)
           {
-            prm.enter_subsection(std::string("Boundary ") + axis_names[f / 2] + (f % 2 == 0 ? "-" : "+"));
-            prm.declare_entry("Type", "periodic", Patterns::Selection("periodic|velocity|outflow"),
-                              "periodic: paired with the opposite face (both must be periodic). "
-                              "velocity: prescribed velocity 'Velocity' (no-slip wall, moving lid, "
-                              "inflow). outflow: zero normal derivative of the velocity and "
-                              "pressure p = 0 on the face.");
-            prm.declare_entry("Velocity", expression_default(dim), Patterns::Anything(),
-                              "For Type = velocity: dim expressions in x, y, [z,] t separated by "
-                              "';' (lab coordinates), e.g. '4*y*(1-y); 0' for a parabolic inflow.");
+            prm.enter_subsection(std::string("Boundary ") + axis_names[f / 2] +
+                                 (f % 2 == 0 ? "-" : "+"));
+            prm.declare_entry(
+              "Type",
+              "periodic",
+              Patterns::Selection("periodic|velocity|outflow"),
+              "periodic: paired with the opposite face (both must be periodic). "
+              "velocity: prescribed velocity 'Velocity' (no-slip wall, moving lid, "
+              "inflow). outflow: zero normal derivative of the velocity and "
+              "pressure p = 0 on the face.");
+            prm.declare_entry(
+              "Velocity",
+              expression_default(dim),
+              Patterns::Anything(),
+              "For Type = velocity: dim expressions in x, y, [z,] t separated by "
+              "';' (lab coordinates), e.g. '4*y*(1-y); 0' for a parabolic inflow.");
             prm.leave_subsection();
           }
       }
@@ -164,7 +203,8 @@ namespace fdas
     void
     NavierStokesSolver<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      auto make_function = [&](const std::string &expr, const std::string &path) {
+      auto make_function = [&](const std::string &expr,
+                               const std::string &path) {
         auto f = std::make_unique<dealii::FunctionParser<dim>>(dim);
         try
           {
@@ -176,8 +216,9 @@ namespace fdas
         catch (const std::exception &e)
           {
             throw InputError(path,
-                             "cannot parse '" + expr + "' as " + std::to_string(dim) +
-                               " expressions in " + variables(dim) + " separated by ';'.");
+                             "cannot parse '" + expr + "' as " +
+                               std::to_string(dim) + " expressions in " +
+                               variables(dim) + " separated by ';'.");
           }
         return f;
       };
@@ -193,17 +234,20 @@ namespace fdas
       dt_max     = prm.get_double("Time step");
       cfl_target = prm.get_double("CFL number");
       cfl_bound  = prm.get_double("Maximum CFL");
-      fftw_flags = (prm.get("FFTW planning") == "measure" ? FFTW_MEASURE : FFTW_ESTIMATE);
+      fftw_flags =
+        (prm.get("FFTW planning") == "measure" ? FFTW_MEASURE : FFTW_ESTIMATE);
       fftw_threads = prm.get_integer("FFTW threads");
       if (cfl_target > cfl_bound)
-        throw InputError("Fluid/CFL number",
-                         "the target CFL number " + std::to_string(cfl_target) +
-                           " exceeds 'Maximum CFL' = " + std::to_string(cfl_bound) +
-                           "; choose a CFL number at or below the stability bound.");
-      frame_function     = make_function(prm.get("Frame velocity"), "Fluid/Frame velocity");
+        throw InputError(
+          "Fluid/CFL number",
+          "the target CFL number " + std::to_string(cfl_target) +
+            " exceeds 'Maximum CFL' = " + std::to_string(cfl_bound) +
+            "; choose a CFL number at or below the stability bound.");
+      frame_function =
+        make_function(prm.get("Frame velocity"), "Fluid/Frame velocity");
       has_force_function = !is_zero(prm.get("Body force"));
-      force_function     = make_function(prm.get("Body force"), "Fluid/Body force");
-      frame_fixed        = false;
+      force_function = make_function(prm.get("Body force"), "Fluid/Body force");
+      frame_fixed    = false;
       prm.enter_subsection("Grid");
       the_grid.parse_parameters(prm, "Fluid/Grid", mpi_comm);
       prm.leave_subsection();
@@ -212,8 +256,11 @@ namespace fdas
           prm.enter_subsection(face_name(f));
           const std::string type = prm.get("Type");
           face_type[f] = (type == "periodic" ? BoundaryType::periodic :
-                          type == "velocity" ? BoundaryType::velocity : BoundaryType::outflow);
-          face_velocity[f] = make_function(prm.get("Velocity"), "Fluid/" + face_name(f) + "/Velocity");
+                          type == "velocity" ? BoundaryType::velocity :
+                                               BoundaryType::outflow);
+          face_velocity[f] =
+            make_function(prm.get("Velocity"),
+                          "Fluid/" + face_name(f) + "/Velocity");
           prm.leave_subsection();
         }
       prm.leave_subsection();
@@ -224,22 +271,26 @@ namespace fdas
           const bool p0 = face_type[2 * d] == BoundaryType::periodic;
           const bool p1 = face_type[2 * d + 1] == BoundaryType::periodic;
           if (p0 != p1)
-            throw InputError("Fluid/" + face_name(p0 ? 2 * d + 1 : 2 * d) + "/Type",
-                             std::string("face ") + axis_names[d] + (p0 ? "-" : "+") +
-                               " is periodic but the opposite face is not. Supported per axis: "
-                               "both faces 'periodic', or each face 'velocity' or 'outflow' "
-                               "(velocity-velocity, velocity-outflow, outflow-velocity, "
-                               "outflow-outflow). Set both faces of the axis to periodic or neither.");
+            throw InputError(
+              "Fluid/" + face_name(p0 ? 2 * d + 1 : 2 * d) + "/Type",
+              std::string("face ") + axis_names[d] + (p0 ? "-" : "+") +
+                " is periodic but the opposite face is not. Supported per axis: "
+                "both faces 'periodic', or each face 'velocity' or 'outflow' "
+                "(velocity-velocity, velocity-outflow, outflow-velocity, "
+                "outflow-outflow). Set both faces of the axis to periodic or neither.");
         }
       if (the_grid.n_ranks() > 1)
         {
-          const unsigned int thinnest = dealii::Utilities::MPI::min(the_grid.slab_end() - the_grid.slab_begin(), mpi_comm);
+          const unsigned int thinnest = dealii::Utilities::MPI::min(
+            the_grid.slab_end() - the_grid.slab_begin(), mpi_comm);
           if (thinnest < 3)
-            throw InputError("Fluid/Grid/Cells along x",
-                             "with " + std::to_string(the_grid.n_ranks()) + " MPI ranks a slab of the last axis (" +
-                               std::to_string(the_grid.n_cells(dim - 1)) +
-                               " cells) has fewer than 3 cells; refine the grid or use at most " +
-                               std::to_string(the_grid.n_cells(dim - 1) / 3) + " ranks.");
+            throw InputError(
+              "Fluid/Grid/Cells along x",
+              "with " + std::to_string(the_grid.n_ranks()) +
+                " MPI ranks a slab of the last axis (" +
+                std::to_string(the_grid.n_cells(dim - 1)) +
+                " cells) has fewer than 3 cells; refine the grid or use at most " +
+                std::to_string(the_grid.n_cells(dim - 1) / 3) + " ranks.");
         }
       setup();
     }
@@ -249,15 +300,16 @@ namespace fdas
     void
     NavierStokesSolver<dim>::setup()
     {
-      const double         h = the_grid.h();
-      static const bool    threads_ready = (fftw_init_threads() != 0);
+      const double      h             = the_grid.h();
+      static const bool threads_ready = (fftw_init_threads() != 0);
       fftw_plan_with_nthreads(threads_ready ? int(fftw_threads) : 1);
       std::array<bool, dim> periodic;
       for (unsigned int d = 0; d < dim; ++d)
         periodic[d] = face_type[2 * d] == BoundaryType::periodic;
       auto side = [&](const unsigned int f) {
         return face_type[f] == BoundaryType::periodic ? AxisEnd::periodic :
-               face_type[f] == BoundaryType::velocity ? AxisEnd::dirichlet : AxisEnd::neumann;
+               face_type[f] == BoundaryType::velocity ? AxisEnd::dirichlet :
+                                                        AxisEnd::neumann;
       };
 
       for (unsigned int c = 0; c < dim; ++c)
@@ -265,26 +317,32 @@ namespace fdas
           Component &C = comp[c];
           C.lat        = the_grid.lattice(c, periodic);
           // The first tangential axis with a prescribed-velocity face gets the
-          // quadratic wall closure (exact for Poiseuille) and the tridiagonal solve.
+          // quadratic wall closure (exact for Poiseuille) and the tridiagonal
+          // solve.
           int thomas = -1;
           for (unsigned int d = 0; d < dim && thomas < 0; ++d)
             if (d != c && !periodic[d] &&
-                (face_type[2 * d] == BoundaryType::velocity || face_type[2 * d + 1] == BoundaryType::velocity))
+                (face_type[2 * d] == BoundaryType::velocity ||
+                 face_type[2 * d + 1] == BoundaryType::velocity))
               thomas = d;
           std::array<AxisOperator, dim> ops;
           for (unsigned int d = 0; d < dim; ++d)
             {
-              const AxisEnd lo = side(2 * d), hi = side(2 * d + 1);
-              const bool face = (d == c);
-              AxisDiscretization s = second_difference(the_grid.n_cells(d), lo, hi, face, int(d) == thomas, true, h);
-              ops[d]          = s.op;
-              C.begin[d]      = s.begin;
-              C.end[d]        = s.end;
+              const AxisEnd      lo = side(2 * d), hi = side(2 * d + 1);
+              const bool         face = (d == c);
+              AxisDiscretization s    = second_difference(
+                the_grid.n_cells(d), lo, hi, face, int(d) == thomas, true, h);
+              ops[d]     = s.op;
+              C.begin[d] = s.begin;
+              C.end[d]   = s.end;
               if (d == dim - 1)
                 {
-                  // This rank's slab: cells [k0, k1); the last rank also owns face n.
-                  const int k0 = the_grid.slab_begin(), k1 = the_grid.slab_end();
-                  const int o1 = k1 + ((face && k1 == int(the_grid.n_cells(d))) ? 1 : 0);
+                  // This rank's slab: cells [k0, k1); the last rank also owns
+                  // face n.
+                  const int k0 = the_grid.slab_begin(),
+                            k1 = the_grid.slab_end();
+                  const int o1 =
+                    k1 + ((face && k1 == int(the_grid.n_cells(d))) ? 1 : 0);
                   C.global_begin = s.begin;
                   C.begin[d]     = std::max(s.begin, k0);
                   C.end[d]       = std::max(C.begin[d], std::min(s.end, o1));
@@ -292,22 +350,27 @@ namespace fdas
               for (unsigned int k = 0; k < 2; ++k)
                 {
                   const AxisEnd sd = (k == 0 ? lo : hi);
-                  Closure   &cl = C.closure[d][k];
+                  Closure      &cl = C.closure[d][k];
                   if (sd == AxisEnd::periodic)
                     cl = Closure::periodic;
                   else if (face)
-                    cl = (sd == AxisEnd::dirichlet ? Closure::face_dirichlet : Closure::face_neumann);
+                    cl = (sd == AxisEnd::dirichlet ? Closure::face_dirichlet :
+                                                     Closure::face_neumann);
                   else if (sd == AxisEnd::neumann)
                     cl = Closure::cell_neumann;
                   else
-                    cl = (int(d) == thomas ? Closure::cell_quadratic : Closure::cell_linear);
+                    cl = (int(d) == thomas ? Closure::cell_quadratic :
+                                             Closure::cell_linear);
                 }
             }
           C.u.assign(C.lat.size(), 0.0);
           C.conv.assign(C.lat.size(), 0.0);
           C.conv_old.clear();
           C.force.assign(C.lat.size(), 0.0);
-          C.solver.reinit(ops, fftw_flags, mpi_comm, C.begin[dim - 1] - C.global_begin,
+          C.solver.reinit(ops,
+                          fftw_flags,
+                          mpi_comm,
+                          C.begin[dim - 1] - C.global_begin,
                           C.end[dim - 1] - C.begin[dim - 1]);
           for (auto &w : C.wall)
             w.clear();
@@ -317,22 +380,33 @@ namespace fdas
       std::array<AxisOperator, dim> pops;
       for (unsigned int d = 0; d < dim; ++d)
         {
-          // phi has zero normal derivative where the velocity is given, phi = 0 at outflow.
+          // phi has zero normal derivative where the velocity is given, phi = 0
+          // at outflow.
           AxisEnd lo = side(2 * d), hi = side(2 * d + 1);
-          auto flip = [](AxisEnd s) {
-            return s == AxisEnd::periodic ? s : (s == AxisEnd::dirichlet ? AxisEnd::neumann : AxisEnd::dirichlet);
+          auto    flip = [](AxisEnd s) {
+            return s == AxisEnd::periodic ?
+                        s :
+                        (s == AxisEnd::dirichlet ? AxisEnd::neumann :
+                                                   AxisEnd::dirichlet);
           };
-          lo = flip(lo);
-          hi = flip(hi);
-          pops[d] = second_difference(the_grid.n_cells(d), lo, hi, false, false, false, h).op;
+          lo      = flip(lo);
+          hi      = flip(hi);
+          pops[d] = second_difference(
+                      the_grid.n_cells(d), lo, hi, false, false, false, h)
+                      .op;
           for (unsigned int k = 0; k < 2; ++k)
             {
               const AxisEnd sd = (k == 0 ? lo : hi);
-              pclosure[d][k] = (sd == AxisEnd::periodic ? Closure::periodic :
-                                sd == AxisEnd::neumann ? Closure::cell_neumann : Closure::cell_linear);
+              pclosure[d][k]   = (sd == AxisEnd::periodic ? Closure::periodic :
+                                  sd == AxisEnd::neumann ? Closure::cell_neumann :
+                                                           Closure::cell_linear);
             }
         }
-      poisson.reinit(pops, fftw_flags, mpi_comm, the_grid.slab_begin(), the_grid.slab_end() - the_grid.slab_begin());
+      poisson.reinit(pops,
+                     fftw_flags,
+                     mpi_comm,
+                     the_grid.slab_begin(),
+                     the_grid.slab_end() - the_grid.slab_begin());
       p.assign(plat.size(), 0.0);
       phi.assign(plat.size(), 0.0);
       div.assign(plat.size(), 0.0);
@@ -356,19 +430,26 @@ namespace fdas
           for (unsigned int d = 0; d < dim; ++d)
             for (unsigned int k = 0; k < 2; ++k)
               if (face_type[2 * d + k] == BoundaryType::velocity &&
-                  // A face normal to the slab axis belongs to the first or last slab only.
-                  (d + 1 < dim || (k == 0 ? the_grid.slab_begin() == 0 :
-                                            the_grid.slab_end() == the_grid.n_cells(d))))
+                  // A face normal to the slab axis belongs to the first or last
+                  // slab only.
+                  (d + 1 < dim ||
+                   (k == 0 ? the_grid.slab_begin() == 0 :
+                             the_grid.slab_end() == the_grid.n_cells(d))))
                 {
                   const Component &C = comp[d];
-                  for_lines<dim>(C.lat, d, [&](std::size_t line, std::size_t, const std::array<int, dim> &l) {
-                    for (unsigned int a = 0; a < dim; ++a)
-                      if (a != d && (l[a] < C.begin[a] || l[a] >= C.end[a]))
-                        return;
-                    const double w = C.wall[2 * d + k][line];
-                    net += (k == 0 ? -w : w);
-                    total += std::abs(w);
-                  });
+                  for_lines<dim>(C.lat,
+                                 d,
+                                 [&](std::size_t line,
+                                     std::size_t,
+                                     const std::array<int, dim> &l) {
+                                   for (unsigned int a = 0; a < dim; ++a)
+                                     if (a != d && (l[a] < C.begin[a] ||
+                                                    l[a] >= C.end[a]))
+                                       return;
+                                   const double w = C.wall[2 * d + k][line];
+                                   net += (k == 0 ? -w : w);
+                                   total += std::abs(w);
+                                 });
                 }
           if (the_grid.n_ranks() > 1)
             {
@@ -391,7 +472,8 @@ namespace fdas
 
     template <int dim>
     void
-    NavierStokesSolver<dim>::compute_wall_values(const unsigned int c, const double time)
+    NavierStokesSolver<dim>::compute_wall_values(const unsigned int c,
+                                                 const double       time)
     {
       Component &C = comp[c];
       for (unsigned int d = 0; d < dim; ++d)
@@ -403,12 +485,17 @@ namespace fdas
             auto &w = C.wall[f];
             w.resize(C.lat.size() / C.lat.n_stored[d]);
             face_velocity[f]->set_time(time);
-            const double x_wall = the_grid.origin()[d] + (k == 0 ? 0.0 : the_grid.length(d));
-            for_lines<dim>(C.lat, d, [&](std::size_t line, std::size_t, const std::array<int, dim> &l) {
-              dealii::Point<dim> x = C.lat.position(l);
-              x[d]                 = x_wall;
-              w[line]              = face_velocity[f]->value(x, c);
-            });
+            const double x_wall =
+              the_grid.origin()[d] + (k == 0 ? 0.0 : the_grid.length(d));
+            for_lines<dim>(C.lat,
+                           d,
+                           [&](std::size_t line,
+                               std::size_t,
+                               const std::array<int, dim> &l) {
+                             dealii::Point<dim> x = C.lat.position(l);
+                             x[d]                 = x_wall;
+                             w[line] = face_velocity[f]->value(x, c);
+                           });
           }
     }
 
@@ -417,92 +504,102 @@ namespace fdas
     void
     NavierStokesSolver<dim>::fill_ghosts(const unsigned int c)
     {
-      Component   &C = comp[c];
-      double      *u = C.u.data();
-      const int    g = C.lat.n_ghost;
+      Component &C = comp[c];
+      double    *u = C.u.data();
+      const int  g = C.lat.n_ghost;
       for (unsigned int d = 0; d < dim; ++d)
         {
-          const int         n    = the_grid.n_cells(d);
-          const bool        face = (d == c);
-          const int         last = (face ? n : n - 1) + g; // last stored logical index
-          const std::size_t s    = C.lat.stride[d];
-          const auto        cl   = C.closure[d];
-          const double     *w0   = C.wall[2 * d].empty() ? nullptr : C.wall[2 * d].data();
-          const double     *w1   = C.wall[2 * d + 1].empty() ? nullptr : C.wall[2 * d + 1].data();
-          // Slabs: neighbours' planes first, then the closures on the end ranks only.
-          const bool slabs = (d == dim - 1 && the_grid.n_ranks() > 1);
+          const int  n    = the_grid.n_cells(d);
+          const bool face = (d == c);
+          const int  last = (face ? n : n - 1) + g; // last stored logical index
+          const std::size_t s  = C.lat.stride[d];
+          const auto        cl = C.closure[d];
+          const double     *w0 =
+            C.wall[2 * d].empty() ? nullptr : C.wall[2 * d].data();
+          const double *w1 =
+            C.wall[2 * d + 1].empty() ? nullptr : C.wall[2 * d + 1].data();
+          // Slabs: neighbours' planes first, then the closures on the end ranks
+          // only.
+          const bool slabs   = (d == dim - 1 && the_grid.n_ranks() > 1);
           const bool do_low  = !slabs || the_grid.slab_begin() == 0;
           const bool do_high = !slabs || the_grid.slab_end() == unsigned(n);
           if (slabs)
             exchange_slab_ghosts(C.u, C.lat, face, cl[0] == Closure::periodic);
-          for_lines<dim>(C.lat, d, [&](std::size_t line, std::size_t base, const std::array<int, dim> &) {
-            auto v = [&](const int l) -> double & { return u[base + std::ptrdiff_t(l) * std::ptrdiff_t(s)]; };
-            if (cl[0] == Closure::periodic)
-              {
-                if (slabs)
+          for_lines<dim>(
+            C.lat,
+            d,
+            [&](std::size_t line,
+                std::size_t base,
+                const std::array<int, dim> &) {
+              auto v = [&](const int l) -> double & {
+                return u[base + std::ptrdiff_t(l) * std::ptrdiff_t(s)];
+              };
+              if (cl[0] == Closure::periodic)
+                {
+                  if (slabs)
+                    return;
+                  for (int l = -g; l < 0; ++l)
+                    v(l) = v(l + n);
+                  for (int l = n; l <= last; ++l)
+                    v(l) = v(l - n);
                   return;
-                for (int l = -g; l < 0; ++l)
-                  v(l) = v(l + n);
-                for (int l = n; l <= last; ++l)
-                  v(l) = v(l - n);
-                return;
-              }
-            const double a = w0 ? w0[line] : 0.0, b = w1 ? w1[line] : 0.0;
-            switch (do_low ? cl[0] : Closure::periodic)
-              {
-                case Closure::face_dirichlet:
-                  v(0) = a;
-                  for (int k = 1; k <= g; ++k)
-                    v(-k) = 2 * a - v(k);
-                  break;
-                case Closure::face_neumann:
-                  for (int k = 1; k <= g; ++k)
-                    v(-k) = v(k);
-                  break;
-                case Closure::cell_quadratic:
-                  v(-1) = (8 * a - 6 * v(0) + v(1)) / 3;
-                  for (int k = 1; k < g; ++k)
-                    v(-1 - k) = 2 * a - v(k);
-                  break;
-                case Closure::cell_linear:
-                  for (int k = 0; k < g; ++k)
-                    v(-1 - k) = 2 * a - v(k);
-                  break;
-                case Closure::cell_neumann:
-                  for (int k = 0; k < g; ++k)
-                    v(-1 - k) = v(k);
-                  break;
-                default:
-                  break;
-              }
-            switch (do_high ? cl[1] : Closure::periodic)
-              {
-                case Closure::face_dirichlet:
-                  v(n) = b;
-                  for (int k = 1; k <= g; ++k)
-                    v(n + k) = 2 * b - v(n - k);
-                  break;
-                case Closure::face_neumann:
-                  for (int k = 1; k <= g; ++k)
-                    v(n + k) = v(n - k);
-                  break;
-                case Closure::cell_quadratic:
-                  v(n) = (8 * b - 6 * v(n - 1) + v(n - 2)) / 3;
-                  for (int k = 1; k < g; ++k)
-                    v(n + k) = 2 * b - v(n - 1 - k);
-                  break;
-                case Closure::cell_linear:
-                  for (int k = 0; k < g; ++k)
-                    v(n + k) = 2 * b - v(n - 1 - k);
-                  break;
-                case Closure::cell_neumann:
-                  for (int k = 0; k < g; ++k)
-                    v(n + k) = v(n - 1 - k);
-                  break;
-                default:
-                  break;
-              }
-          });
+                }
+              const double a = w0 ? w0[line] : 0.0, b = w1 ? w1[line] : 0.0;
+              switch (do_low ? cl[0] : Closure::periodic)
+                {
+                  case Closure::face_dirichlet:
+                    v(0) = a;
+                    for (int k = 1; k <= g; ++k)
+                      v(-k) = 2 * a - v(k);
+                    break;
+                  case Closure::face_neumann:
+                    for (int k = 1; k <= g; ++k)
+                      v(-k) = v(k);
+                    break;
+                  case Closure::cell_quadratic:
+                    v(-1) = (8 * a - 6 * v(0) + v(1)) / 3;
+                    for (int k = 1; k < g; ++k)
+                      v(-1 - k) = 2 * a - v(k);
+                    break;
+                  case Closure::cell_linear:
+                    for (int k = 0; k < g; ++k)
+                      v(-1 - k) = 2 * a - v(k);
+                    break;
+                  case Closure::cell_neumann:
+                    for (int k = 0; k < g; ++k)
+                      v(-1 - k) = v(k);
+                    break;
+                  default:
+                    break;
+                }
+              switch (do_high ? cl[1] : Closure::periodic)
+                {
+                  case Closure::face_dirichlet:
+                    v(n) = b;
+                    for (int k = 1; k <= g; ++k)
+                      v(n + k) = 2 * b - v(n - k);
+                    break;
+                  case Closure::face_neumann:
+                    for (int k = 1; k <= g; ++k)
+                      v(n + k) = v(n - k);
+                    break;
+                  case Closure::cell_quadratic:
+                    v(n) = (8 * b - 6 * v(n - 1) + v(n - 2)) / 3;
+                    for (int k = 1; k < g; ++k)
+                      v(n + k) = 2 * b - v(n - 1 - k);
+                    break;
+                  case Closure::cell_linear:
+                    for (int k = 0; k < g; ++k)
+                      v(n + k) = 2 * b - v(n - 1 - k);
+                    break;
+                  case Closure::cell_neumann:
+                    for (int k = 0; k < g; ++k)
+                      v(n + k) = v(n - 1 - k);
+                    break;
+                  default:
+                    break;
+                }
+            });
         }
     }
 
@@ -514,57 +611,88 @@ namespace fdas
       const int g = plat.n_ghost;
       for (unsigned int d = 0; d < dim; ++d)
         {
-          const int         n  = the_grid.n_cells(d);
-          const std::size_t s  = plat.stride[d];
-          const auto        cl = pclosure[d];
-          const bool        slabs   = (d == dim - 1 && the_grid.n_ranks() > 1);
-          const bool        do_low  = !slabs || the_grid.slab_begin() == 0;
-          const bool        do_high = !slabs || the_grid.slab_end() == unsigned(n);
+          const int         n      = the_grid.n_cells(d);
+          const std::size_t s      = plat.stride[d];
+          const auto        cl     = pclosure[d];
+          const bool        slabs  = (d == dim - 1 && the_grid.n_ranks() > 1);
+          const bool        do_low = !slabs || the_grid.slab_begin() == 0;
+          const bool do_high = !slabs || the_grid.slab_end() == unsigned(n);
           if (slabs)
             {
               exchange_slab_ghosts(q, plat, false, cl[0] == Closure::periodic);
               if (cl[0] == Closure::periodic)
                 continue;
             }
-          for_lines<dim>(plat, d, [&](std::size_t, std::size_t base, const std::array<int, dim> &) {
-            auto v = [&](const int l) -> double & { return q[base + std::ptrdiff_t(l) * std::ptrdiff_t(s)]; };
-            for (int k = 0; k < g; ++k)
-              {
-                if (cl[0] == Closure::periodic)
-                  {
-                    v(-1 - k) = v(n - 1 - k);
-                    v(n + k)  = v(k);
-                    continue;
-                  }
-                if (do_low)
-                  v(-1 - k) = (cl[0] == Closure::cell_neumann ? v(k) : -v(k));
-                if (do_high)
-                  v(n + k) = (cl[1] == Closure::cell_neumann ? v(n - 1 - k) : -v(n - 1 - k));
-              }
-          });
+          for_lines<dim>(
+            plat,
+            d,
+            [&](std::size_t, std::size_t base, const std::array<int, dim> &) {
+              auto v = [&](const int l) -> double & {
+                return q[base + std::ptrdiff_t(l) * std::ptrdiff_t(s)];
+              };
+              for (int k = 0; k < g; ++k)
+                {
+                  if (cl[0] == Closure::periodic)
+                    {
+                      v(-1 - k) = v(n - 1 - k);
+                      v(n + k)  = v(k);
+                      continue;
+                    }
+                  if (do_low)
+                    v(-1 - k) = (cl[0] == Closure::cell_neumann ? v(k) : -v(k));
+                  if (do_high)
+                    v(n + k) = (cl[1] == Closure::cell_neumann ? v(n - 1 - k) :
+                                                                 -v(n - 1 - k));
+                }
+            });
         }
     }
 
 
     template <int dim>
     void
-    NavierStokesSolver<dim>::exchange_slab_ghosts(std::vector<double> &v, const Lattice<dim> &L, const bool face,
+    NavierStokesSolver<dim>::exchange_slab_ghosts(std::vector<double> &v,
+                                                  const Lattice<dim>  &L,
+                                                  const bool           face,
                                                   const bool periodic) const
     {
       // Whole planes of the last axis are contiguous (it is the slowest axis).
       const int         g     = L.n_ghost;
       const std::size_t plane = L.stride[dim - 1];
       const int         P     = the_grid.n_ranks();
-      const int         r     = dealii::Utilities::MPI::this_mpi_process(mpi_comm);
+      const int         r  = dealii::Utilities::MPI::this_mpi_process(mpi_comm);
       const int         k0 = the_grid.slab_begin(), k1 = the_grid.slab_end();
-      const int         lower = (r > 0 ? r - 1 : periodic ? P - 1 : MPI_PROC_NULL);
-      const int         upper = (r + 1 < P ? r + 1 : periodic ? 0 : MPI_PROC_NULL);
-      const int         g_up  = g + (face ? 1 : 0); // a face lattice also receives the shared face k1
-      auto at = [&](const int k) { return v.data() + std::size_t(k - k0 + g) * plane; };
-      MPI_Sendrecv(at(k0), g_up * plane, MPI_DOUBLE, lower, 11, at(k1), g_up * plane, MPI_DOUBLE, upper, 11,
-                   mpi_comm, MPI_STATUS_IGNORE);
-      MPI_Sendrecv(at(k1 - g), g * plane, MPI_DOUBLE, upper, 12, at(k0 - g), g * plane, MPI_DOUBLE, lower, 12,
-                   mpi_comm, MPI_STATUS_IGNORE);
+      const int lower = (r > 0 ? r - 1 : periodic ? P - 1 : MPI_PROC_NULL);
+      const int upper = (r + 1 < P ? r + 1 : periodic ? 0 : MPI_PROC_NULL);
+      const int g_up =
+        g + (face ? 1 : 0); // a face lattice also receives the shared face k1
+      auto at = [&](const int k) {
+        return v.data() + std::size_t(k - k0 + g) * plane;
+      };
+      MPI_Sendrecv(at(k0),
+                   g_up * plane,
+                   MPI_DOUBLE,
+                   lower,
+                   11,
+                   at(k1),
+                   g_up * plane,
+                   MPI_DOUBLE,
+                   upper,
+                   11,
+                   mpi_comm,
+                   MPI_STATUS_IGNORE);
+      MPI_Sendrecv(at(k1 - g),
+                   g * plane,
+                   MPI_DOUBLE,
+                   upper,
+                   12,
+                   at(k0 - g),
+                   g * plane,
+                   MPI_DOUBLE,
+                   lower,
+                   12,
+                   mpi_comm,
+                   MPI_STATUS_IGNORE);
     }
 
 
@@ -600,7 +728,8 @@ namespace fdas
 
     template <int dim>
     void
-    NavierStokesSolver<dim>::set_initial_velocity(const dealii::Function<dim> &u0)
+    NavierStokesSolver<dim>::set_initial_velocity(
+      const dealii::Function<dim> &u0)
     {
       for (unsigned int c = 0; c < dim; ++c)
         {
@@ -617,10 +746,13 @@ namespace fdas
 
     template <int dim>
     void
-    NavierStokesSolver<dim>::set_initial_pressure(const dealii::Function<dim> &p0)
+    NavierStokesSolver<dim>::set_initial_pressure(
+      const dealii::Function<dim> &p0)
     {
       const std::array<int, dim> lo = cells_begin(), hi = cells_end();
-      for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) { p[plat.index(l)] = p0.value(plat.position(l)); });
+      for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) {
+        p[plat.index(l)] = p0.value(plat.position(l));
+      });
       fill_pressure_ghosts(p);
     }
 
@@ -673,8 +805,8 @@ namespace fdas
     double
     NavierStokesSolver<dim>::relative_divergence() const
     {
-      const double         ih = 1.0 / the_grid.h();
-      double               dmax = 0, umax = 0;
+      const double               ih   = 1.0 / the_grid.h();
+      double                     dmax = 0, umax = 0;
       const std::array<int, dim> lo = cells_begin(), hi = cells_end();
       for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) {
         double s = 0;
@@ -706,22 +838,26 @@ namespace fdas
       double speed = 0;
       for (unsigned int c = 0; c < dim; ++c)
         {
-          double m = 0;
+          double           m = 0;
           const Component &C = comp[c];
-          for_rows<dim>(C.begin, C.end, [&](const std::array<int, dim> &l, const int count) {
-            const double *ur = C.u.data() + C.lat.index(l);
-            for (int i = 0; i < count; ++i)
-              m = std::max(m, std::abs(ur[i] - U[c]));
-          });
+          for_rows<dim>(C.begin,
+                        C.end,
+                        [&](const std::array<int, dim> &l, const int count) {
+                          const double *ur = C.u.data() + C.lat.index(l);
+                          for (int i = 0; i < count; ++i)
+                            m = std::max(m, std::abs(ur[i] - U[c]));
+                        });
           if (the_grid.n_ranks() > 1)
             m = dealii::Utilities::MPI::max(m, mpi_comm);
           speed += m;
         }
       if (!std::isfinite(speed))
-        throw NumericalError(n_steps, t,
-                             "the velocity is not finite (NaN or Inf) at the start of the step. "
-                             "Reduce 'Time step' or 'CFL number', refine the grid, or check the "
-                             "initial velocity and the body force.");
+        throw NumericalError(
+          n_steps,
+          t,
+          "the velocity is not finite (NaN or Inf) at the start of the step. "
+          "Reduce 'Time step' or 'CFL number', refine the grid, or check the "
+          "initial velocity and the body force.");
       double dt = dt_max;
       if (cfl_target > 0 && speed > 0)
         dt = std::min(dt_max, cfl_target * h / speed);
@@ -729,10 +865,12 @@ namespace fdas
       if (!(cfl <= cfl_bound))
         {
           std::ostringstream s;
-          s << "CFL number " << cfl << " (dt = " << dt << ", h = " << h << ", sum of max |u - U| = " << speed
+          s << "CFL number " << cfl << " (dt = " << dt << ", h = " << h
+            << ", sum of max |u - U| = " << speed
             << ") exceeds the stability bound 'Maximum CFL' = " << cfl_bound
             << " of the Adams-Bashforth 2 convection. Reduce 'Time step' below "
-            << cfl_bound * h / speed << " or set 'CFL number' (e.g. 0.4) to adapt it.";
+            << cfl_bound * h / speed
+            << " or set 'CFL number' (e.g. 0.4) to adapt it.";
           throw NumericalError(n_steps, t, s.str());
         }
       cfl_last = cfl;
@@ -740,7 +878,8 @@ namespace fdas
       const double alpha = 0.5 * nu * dt;
       const bool   first = comp[0].conv_old.empty();
       const double r     = first ? 0.0 : dt / dt_old;
-      const double b1 = first ? 1.0 : 1.0 + 0.5 * r, b0 = first ? 0.0 : -0.5 * r;
+      const double b1    = first ? 1.0 : 1.0 + 0.5 * r,
+                   b0    = first ? 0.0 : -0.5 * r;
       if (has_force_function)
         force_function->set_time(t + 0.5 * dt);
 
@@ -748,66 +887,76 @@ namespace fdas
       // u^n + dt(-AB2(conv) - grad p + f) + (nu dt/2) lap u^n.
       for (unsigned int c = 0; c < dim; ++c)
         {
-          Component        &C  = comp[c];
+          Component          &C = comp[c];
           const Lattice<dim> &L = C.lat;
-          const double     *u  = C.u.data();
-          double           *N  = C.conv.data();
-          const double     *No = first ? N : C.conv_old.data(); // b0 = 0 on the first step
+          const double       *u = C.u.data();
+          double             *N = C.conv.data();
+          const double       *No =
+            first ? N : C.conv_old.data(); // b0 = 0 on the first step
           double           *buf = C.solver.data();
           const std::size_t sc  = L.stride[c];
           const std::size_t ps  = plat.stride[c];
           std::size_t       q   = 0;
           const double     *F   = C.force.data();
           const double      Uc  = U[c];
-          for_rows<dim>(C.begin, C.end, [&](const std::array<int, dim> &l, const int count) {
-            const std::size_t a0  = L.index(l);
-            const std::size_t p0  = plat.index(l);
-            double           *out = buf + q;
-            const double     *ur  = u + a0;
-            double           *Nr  = N + a0;
-            q += count;
-            // d == c: fluxes at the cell centres on either side of the face;
-            // out holds the Laplacian until the last pass.
-            for (int i = 0; i < count; ++i)
-              {
-                const double uc = ur[i], up = ur[i + sc], um = ur[i - sc];
-                const double fr = 0.5 * (uc + up), fl = 0.5 * (uc + um);
-                Nr[i]           = ((fr - Uc) * fr - (fl - Uc) * fl) * ih;
-                out[i]          = up - 2 * uc + um;
-              }
-            for (unsigned int d = 0; d < dim; ++d)
-              if (d != c)
+          for_rows<dim>(
+            C.begin,
+            C.end,
+            [&](const std::array<int, dim> &l, const int count) {
+              const std::size_t a0  = L.index(l);
+              const std::size_t p0  = plat.index(l);
+              double           *out = buf + q;
+              const double     *ur  = u + a0;
+              double           *Nr  = N + a0;
+              q += count;
+              // d == c: fluxes at the cell centres on either side of the face;
+              // out holds the Laplacian until the last pass.
+              for (int i = 0; i < count; ++i)
                 {
-                  // d != c: fluxes at the edges, transport velocity u_d averaged along c.
-                  const Component  &D   = comp[d];
-                  const double     *udr = D.u.data() + D.lat.index(l);
-                  const std::size_t sdd = D.lat.stride[d], sdc = D.lat.stride[c];
-                  const std::size_t scd = L.stride[d];
-                  const double      Ud  = U[d];
-                  for (int i = 0; i < count; ++i)
-                    {
-                      const double top = (0.5 * (udr[i + sdd] + udr[i + sdd - sdc]) - Ud) * 0.5 * (ur[i] + ur[i + scd]);
-                      const double bot = (0.5 * (udr[i] + udr[i - sdc]) - Ud) * 0.5 * (ur[i] + ur[i - scd]);
-                      Nr[i] += (top - bot) * ih;
-                      out[i] += ur[i + scd] - 2 * ur[i] + ur[i - scd];
-                    }
+                  const double uc = ur[i], up = ur[i + sc], um = ur[i - sc];
+                  const double fr = 0.5 * (uc + up), fl = 0.5 * (uc + um);
+                  Nr[i]  = ((fr - Uc) * fr - (fl - Uc) * fl) * ih;
+                  out[i] = up - 2 * uc + um;
                 }
-            const double *Nor = No + a0;
-            const double *Fr  = F + a0;
-            const double *pr  = p.data() + p0;
-            for (int i = 0; i < count; ++i)
-              {
-                const double nc = b1 * Nr[i] + b0 * Nor[i];
-                const double f  = Fr[i] - (pr[i] - pr[i - ps]) * ih;
-                out[i]          = ur[i] + dt * (f - nc) + alpha * ih2 * out[i];
-              }
-            if (has_force_function)
-              {
-                std::array<int, dim> li = l;
-                for (int i = 0; i < count; ++i, ++li[0])
-                  out[i] += dt * force_function->value(L.position(li), c);
-              }
-          });
+              for (unsigned int d = 0; d < dim; ++d)
+                if (d != c)
+                  {
+                    // d != c: fluxes at the edges, transport velocity u_d
+                    // averaged along c.
+                    const Component  &D   = comp[d];
+                    const double     *udr = D.u.data() + D.lat.index(l);
+                    const std::size_t sdd = D.lat.stride[d],
+                                      sdc = D.lat.stride[c];
+                    const std::size_t scd = L.stride[d];
+                    const double      Ud  = U[d];
+                    for (int i = 0; i < count; ++i)
+                      {
+                        const double top =
+                          (0.5 * (udr[i + sdd] + udr[i + sdd - sdc]) - Ud) *
+                          0.5 * (ur[i] + ur[i + scd]);
+                        const double bot =
+                          (0.5 * (udr[i] + udr[i - sdc]) - Ud) * 0.5 *
+                          (ur[i] + ur[i - scd]);
+                        Nr[i] += (top - bot) * ih;
+                        out[i] += ur[i + scd] - 2 * ur[i] + ur[i - scd];
+                      }
+                  }
+              const double *Nor = No + a0;
+              const double *Fr  = F + a0;
+              const double *pr  = p.data() + p0;
+              for (int i = 0; i < count; ++i)
+                {
+                  const double nc = b1 * Nr[i] + b0 * Nor[i];
+                  const double f  = Fr[i] - (pr[i] - pr[i - ps]) * ih;
+                  out[i] = ur[i] + dt * (f - nc) + alpha * ih2 * out[i];
+                }
+              if (has_force_function)
+                {
+                  std::array<int, dim> li = l;
+                  for (int i = 0; i < count; ++i, ++li[0])
+                    out[i] += dt * force_function->value(L.position(li), c);
+                }
+            });
         }
 
       // Move the frame, then the boundary data at t^{n+1}.
@@ -832,7 +981,7 @@ namespace fdas
           for (unsigned int d = 0; d < dim; ++d)
             for (unsigned int k = 0; k < 2; ++k)
               {
-                const Closure cl = C.closure[d][k];
+                const Closure cl   = C.closure[d][k];
                 double        coef = 0;
                 int           ld   = 0;
                 const int     n    = the_grid.n_cells(d);
@@ -845,24 +994,32 @@ namespace fdas
                 else
                   continue;
                 const auto &w = C.wall[2 * d + k];
-                for_lines<dim>(C.lat, d, [&](std::size_t line, std::size_t, const std::array<int, dim> &l) {
-                  std::size_t qq = 0;
-                  for (unsigned int a = 0; a < dim; ++a)
-                    {
-                      const int la = (a == d ? ld : l[a]);
-                      if (la < C.begin[a] || la >= C.end[a])
-                        return;
-                      qq += (la - C.begin[a]) * bstride[a];
-                    }
-                  buf[qq] += alpha * coef * w[line] * ih2;
-                });
+                for_lines<dim>(C.lat,
+                               d,
+                               [&](std::size_t line,
+                                   std::size_t,
+                                   const std::array<int, dim> &l) {
+                                 std::size_t qq = 0;
+                                 for (unsigned int a = 0; a < dim; ++a)
+                                   {
+                                     const int la = (a == d ? ld : l[a]);
+                                     if (la < C.begin[a] || la >= C.end[a])
+                                       return;
+                                     qq += (la - C.begin[a]) * bstride[a];
+                                   }
+                                 buf[qq] += alpha * coef * w[line] * ih2;
+                               });
               }
           C.solver.solve(1.0, alpha);
           std::size_t q = 0;
-          for_rows<dim>(C.begin, C.end, [&](const std::array<int, dim> &l, const int count) {
-            std::copy(buf + q, buf + q + count, C.u.data() + C.lat.index(l));
-            q += count;
-          });
+          for_rows<dim>(C.begin,
+                        C.end,
+                        [&](const std::array<int, dim> &l, const int count) {
+                          std::copy(buf + q,
+                                    buf + q + count,
+                                    C.u.data() + C.lat.index(l));
+                          q += count;
+                        });
           fill_ghosts(c);
           std::swap(C.conv, C.conv_old);
           if (C.conv.size() != C.u.size())
@@ -872,40 +1029,46 @@ namespace fdas
       // Projection: div grad phi = div u* / dt, exactly the discrete operators.
       {
         const std::array<int, dim> lo = cells_begin(), hi = cells_end();
-        double     *buf = poisson.data();
-        std::size_t q   = 0;
-        for_rows<dim>(lo, hi, [&](const std::array<int, dim> &l, const int count) {
-          double *dr = div.data() + plat.index(l);
-          double *br = buf + q;
-          q += count;
-          for (int i = 0; i < count; ++i)
-            dr[i] = 0;
-          for (unsigned int c = 0; c < dim; ++c)
-            {
-              const double     *ur = comp[c].u.data() + comp[c].lat.index(l);
-              const std::size_t sc = comp[c].lat.stride[c];
-              for (int i = 0; i < count; ++i)
-                dr[i] += ur[i + sc] - ur[i];
-            }
-          for (int i = 0; i < count; ++i)
-            {
-              dr[i] *= ih;
-              br[i] = dr[i] / dt;
-            }
-        });
+        double                    *buf = poisson.data();
+        std::size_t                q   = 0;
+        for_rows<dim>(lo,
+                      hi,
+                      [&](const std::array<int, dim> &l, const int count) {
+                        double *dr = div.data() + plat.index(l);
+                        double *br = buf + q;
+                        q += count;
+                        for (int i = 0; i < count; ++i)
+                          dr[i] = 0;
+                        for (unsigned int c = 0; c < dim; ++c)
+                          {
+                            const double *ur =
+                              comp[c].u.data() + comp[c].lat.index(l);
+                            const std::size_t sc = comp[c].lat.stride[c];
+                            for (int i = 0; i < count; ++i)
+                              dr[i] += ur[i + sc] - ur[i];
+                          }
+                        for (int i = 0; i < count; ++i)
+                          {
+                            dr[i] *= ih;
+                            br[i] = dr[i] / dt;
+                          }
+                      });
         poisson.solve(0.0, -1.0);
         q = 0;
-        for_rows<dim>(lo, hi, [&](const std::array<int, dim> &l, const int count) {
-          const std::size_t p0 = plat.index(l);
-          const double     *br = buf + q;
-          q += count;
-          // Rotational incremental pressure: p^{n+1/2} = p^{n-1/2} + phi - (nu/2) div u*.
-          for (int i = 0; i < count; ++i)
-            {
-              phi[p0 + i] = br[i];
-              p[p0 + i] += br[i] - 0.5 * nu * div[p0 + i];
-            }
-        });
+        for_rows<dim>(lo,
+                      hi,
+                      [&](const std::array<int, dim> &l, const int count) {
+                        const std::size_t p0 = plat.index(l);
+                        const double     *br = buf + q;
+                        q += count;
+                        // Rotational incremental pressure: p^{n+1/2} =
+                        // p^{n-1/2} + phi - (nu/2) div u*.
+                        for (int i = 0; i < count; ++i)
+                          {
+                            phi[p0 + i] = br[i];
+                            p[p0 + i] += br[i] - 0.5 * nu * div[p0 + i];
+                          }
+                      });
         fill_pressure_ghosts(phi);
         fill_pressure_ghosts(p);
       }
@@ -915,15 +1078,17 @@ namespace fdas
           Component        &C  = comp[c];
           const std::size_t ps = plat.stride[c];
           double            m  = 0; // a sum: NaN and Inf survive it
-          for_rows<dim>(C.begin, C.end, [&](const std::array<int, dim> &l, const int count) {
-            double       *ur = C.u.data() + C.lat.index(l);
-            const double *fr = phi.data() + plat.index(l);
-            for (int i = 0; i < count; ++i)
-              {
-                ur[i] -= dt * (fr[i] - fr[i - ps]) * ih;
-                m += std::abs(ur[i]);
-              }
-          });
+          for_rows<dim>(C.begin,
+                        C.end,
+                        [&](const std::array<int, dim> &l, const int count) {
+                          double       *ur = C.u.data() + C.lat.index(l);
+                          const double *fr = phi.data() + plat.index(l);
+                          for (int i = 0; i < count; ++i)
+                            {
+                              ur[i] -= dt * (fr[i] - fr[i - ps]) * ih;
+                              m += std::abs(ur[i]);
+                            }
+                        });
           finite = finite && std::isfinite(m);
           fill_ghosts(c);
         }
@@ -935,9 +1100,11 @@ namespace fdas
       dt_old  = dt;
       dt_last = dt;
       if (!finite)
-        throw NumericalError(n_steps, t,
-                             "the velocity is not finite (NaN or Inf). Reduce 'Time step' or "
-                             "'CFL number', refine the grid, or check the body force.");
+        throw NumericalError(
+          n_steps,
+          t,
+          "the velocity is not finite (NaN or Inf). Reduce 'Time step' or "
+          "'CFL number', refine the grid, or check the body force.");
       return dt;
     }
 

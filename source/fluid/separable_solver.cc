@@ -41,7 +41,7 @@ namespace fdas
     template <int dim>
     void
     SeparableSolver<dim>::reinit(const std::array<AxisOperator, dim> &axes,
-                                 const unsigned int                   fftw_flags)
+                                 const unsigned int fftw_flags)
     {
       free();
       n_ranks          = 1;
@@ -52,28 +52,33 @@ namespace fdas
       scale            = 1;
       for (unsigned int a = 0; a < dim; ++a)
         {
-          AssertThrow(ops[a].n > 0, dealii::ExcMessage("empty axis in SeparableSolver"));
+          AssertThrow(ops[a].n > 0,
+                      dealii::ExcMessage("empty axis in SeparableSolver"));
           n_total *= ops[a].n;
           if (ops[a].tridiagonal)
             {
               AssertThrow(tridiagonal_axis < 0,
-                          dealii::ExcMessage("SeparableSolver: at most one tridiagonal axis"));
+                          dealii::ExcMessage(
+                            "SeparableSolver: at most one tridiagonal axis"));
               tridiagonal_axis = a;
-              AssertThrow(ops[a].diag.size() == ops[a].n, dealii::ExcInternalError());
+              AssertThrow(ops[a].diag.size() == ops[a].n,
+                          dealii::ExcInternalError());
             }
           else
             {
-              AssertThrow(ops[a].eigenvalues.size() == ops[a].n, dealii::ExcInternalError());
+              AssertThrow(ops[a].eigenvalues.size() == ops[a].n,
+                          dealii::ExcInternalError());
               scale /= ops[a].normalization;
             }
         }
       buffer = fftw_alloc_real(n_total);
       std::memset(buffer, 0, n_total * sizeof(double));
 
-      // Guru interface: transform the diagonalized axes, loop over the tridiagonal one.
-      std::vector<fftw_iodim>    dims, loops;
-      std::vector<fftw_r2r_kind> fwd, bwd;
-      std::size_t                stride = 1;
+      // Guru interface: transform the diagonalized axes, loop over the
+      // tridiagonal one.
+      std::vector<fftw_iodim>      dims, loops;
+      std::vector<fftw_r2r_kind>   fwd, bwd;
+      std::size_t                  stride = 1;
       std::array<std::size_t, dim> strides;
       for (unsigned int a = 0; a < dim; ++a)
         {
@@ -97,12 +102,25 @@ namespace fdas
         }
       if (!dims.empty())
         {
-          forward_plan  = fftw_plan_guru_r2r(dims.size(), dims.data(), loops.size(), loops.data(),
-                                            buffer, buffer, fwd.data(), fftw_flags);
-          backward_plan = fftw_plan_guru_r2r(dims.size(), dims.data(), loops.size(), loops.data(),
-                                             buffer, buffer, bwd.data(), fftw_flags);
+          forward_plan  = fftw_plan_guru_r2r(dims.size(),
+                                            dims.data(),
+                                            loops.size(),
+                                            loops.data(),
+                                            buffer,
+                                            buffer,
+                                            fwd.data(),
+                                            fftw_flags);
+          backward_plan = fftw_plan_guru_r2r(dims.size(),
+                                             dims.data(),
+                                             loops.size(),
+                                             loops.data(),
+                                             buffer,
+                                             buffer,
+                                             bwd.data(),
+                                             fftw_flags);
           AssertThrow(forward_plan && backward_plan,
-                      dealii::ExcMessage("FFTW could not plan the separable solver"));
+                      dealii::ExcMessage(
+                        "FFTW could not plan the separable solver"));
         }
       std::memset(buffer, 0, n_total * sizeof(double));
       if (tridiagonal_axis >= 0)
@@ -115,10 +133,18 @@ namespace fdas
 
     namespace
     {
-      // Thomas algorithm for (a - b shift) x - b T x = scale * x along one line.
+      // Thomas algorithm for (a - b shift) x - b T x = scale * x along one
+      // line.
       inline void
-      thomas(double *x, const std::size_t s, const AxisOperator &op, const double a, const double b,
-             const double shift, const double scale, std::vector<double> &c, std::vector<double> &d)
+      thomas(double              *x,
+             const std::size_t    s,
+             const AxisOperator  &op,
+             const double         a,
+             const double         b,
+             const double         shift,
+             const double         scale,
+             std::vector<double> &c,
+             std::vector<double> &d)
       {
         const unsigned int nt    = op.n;
         const double       diag0 = a - b * (shift + op.diag[0]);
@@ -141,10 +167,10 @@ namespace fdas
     template <int dim>
     void
     SeparableSolver<dim>::reinit(const std::array<AxisOperator, dim> &axes,
-                                 const unsigned int                   fftw_flags,
-                                 const MPI_Comm                       comm,
-                                 const unsigned int                   local_begin,
-                                 const unsigned int                   local_size)
+                                 const unsigned int fftw_flags,
+                                 const MPI_Comm     comm,
+                                 const unsigned int local_begin,
+                                 const unsigned int local_size)
     {
       int size = 1;
       MPI_Comm_size(comm, &size);
@@ -163,13 +189,15 @@ namespace fdas
       n_columns        = 1;
       for (unsigned int a = 0; a < dim; ++a)
         {
-          AssertThrow(ops[a].n > 0, dealii::ExcMessage("empty axis in SeparableSolver"));
+          AssertThrow(ops[a].n > 0,
+                      dealii::ExcMessage("empty axis in SeparableSolver"));
           if (a + 1 < dim)
             n_columns *= ops[a].n;
           if (ops[a].tridiagonal)
             {
               AssertThrow(tridiagonal_axis < 0,
-                          dealii::ExcMessage("SeparableSolver: at most one tridiagonal axis"));
+                          dealii::ExcMessage(
+                            "SeparableSolver: at most one tridiagonal axis"));
               tridiagonal_axis = a;
             }
           else
@@ -190,10 +218,12 @@ namespace fdas
         }
       const std::size_t n_last = ops[dim - 1].n;
       n_total                  = n_columns * local_size;
-      buffer                   = fftw_alloc_real(std::max<std::size_t>(n_total, 1));
-      columns                  = fftw_alloc_real(std::max<std::size_t>(col_size[rank] * n_last, 1));
+      buffer = fftw_alloc_real(std::max<std::size_t>(n_total, 1));
+      columns =
+        fftw_alloc_real(std::max<std::size_t>(col_size[rank] * n_last, 1));
 
-      // Slab plan: the transformed axes among the first dim-1, looping over the rest.
+      // Slab plan: the transformed axes among the first dim-1, looping over the
+      // rest.
       std::vector<fftw_iodim>    dims, loops;
       std::vector<fftw_r2r_kind> fwd, bwd;
       std::size_t                stride = 1;
@@ -218,12 +248,25 @@ namespace fdas
       loops.push_back(last);
       if (!dims.empty() && local_size > 0)
         {
-          forward_plan  = fftw_plan_guru_r2r(dims.size(), dims.data(), loops.size(), loops.data(),
-                                            buffer, buffer, fwd.data(), fftw_flags);
-          backward_plan = fftw_plan_guru_r2r(dims.size(), dims.data(), loops.size(), loops.data(),
-                                             buffer, buffer, bwd.data(), fftw_flags);
+          forward_plan  = fftw_plan_guru_r2r(dims.size(),
+                                            dims.data(),
+                                            loops.size(),
+                                            loops.data(),
+                                            buffer,
+                                            buffer,
+                                            fwd.data(),
+                                            fftw_flags);
+          backward_plan = fftw_plan_guru_r2r(dims.size(),
+                                             dims.data(),
+                                             loops.size(),
+                                             loops.data(),
+                                             buffer,
+                                             buffer,
+                                             bwd.data(),
+                                             fftw_flags);
           AssertThrow(forward_plan && backward_plan,
-                      dealii::ExcMessage("FFTW could not plan the separable solver"));
+                      dealii::ExcMessage(
+                        "FFTW could not plan the separable solver"));
         }
       // Column plan: the last axis, contiguous over the columns of this rank.
       if (!ops[dim - 1].tridiagonal && col_size[rank] > 0)
@@ -232,13 +275,18 @@ namespace fdas
           d.n  = n_last;
           d.is = d.os = col_size[rank];
           l.n         = col_size[rank];
-          l.is = l.os = 1;
-          column_forward  = fftw_plan_guru_r2r(1, &d, 1, &l, columns, columns, &ops[dim - 1].forward, fftw_flags);
-          column_backward = fftw_plan_guru_r2r(1, &d, 1, &l, columns, columns, &ops[dim - 1].backward, fftw_flags);
+          l.is = l.os    = 1;
+          column_forward = fftw_plan_guru_r2r(
+            1, &d, 1, &l, columns, columns, &ops[dim - 1].forward, fftw_flags);
+          column_backward = fftw_plan_guru_r2r(
+            1, &d, 1, &l, columns, columns, &ops[dim - 1].backward, fftw_flags);
           AssertThrow(column_forward && column_backward,
-                      dealii::ExcMessage("FFTW could not plan the separable solver"));
+                      dealii::ExcMessage(
+                        "FFTW could not plan the separable solver"));
         }
-      std::memset(buffer, 0, std::max<std::size_t>(n_total, 1) * sizeof(double));
+      std::memset(buffer,
+                  0,
+                  std::max<std::size_t>(n_total, 1) * sizeof(double));
       unsigned int nmax = 1;
       for (unsigned int a = 0; a < dim; ++a)
         nmax = std::max(nmax, ops[a].n);
@@ -253,10 +301,12 @@ namespace fdas
       int off = 0;
       for (int r = 0; r < n_ranks; ++r)
         {
-          counts_a[r] = local_size * col_size[r]; // my rows, r's columns (packed)
+          counts_a[r] =
+            local_size * col_size[r]; // my rows, r's columns (packed)
           displs_a[r] = off;
           off += counts_a[r];
-          counts_b[r] = row_size[r] * col_size[rank]; // r's rows, my columns (contiguous)
+          counts_b[r] =
+            row_size[r] * col_size[rank]; // r's rows, my columns (contiguous)
           displs_b[r] = row_begin[r] * col_size[rank];
         }
       pack.resize(std::max(off, 1));
@@ -275,8 +325,15 @@ namespace fdas
             for (int j = 0; j < col_size[r]; ++j)
               *p++ = buffer[col_begin[r] + j + n_columns * k];
         }
-      MPI_Alltoallv(pack.data(), counts_a.data(), displs_a.data(), MPI_DOUBLE, columns, counts_b.data(),
-                    displs_b.data(), MPI_DOUBLE, mpi_comm);
+      MPI_Alltoallv(pack.data(),
+                    counts_a.data(),
+                    displs_a.data(),
+                    MPI_DOUBLE,
+                    columns,
+                    counts_b.data(),
+                    displs_b.data(),
+                    MPI_DOUBLE,
+                    mpi_comm);
     }
 
 
@@ -284,8 +341,15 @@ namespace fdas
     void
     SeparableSolver<dim>::transpose_to_slabs()
     {
-      MPI_Alltoallv(columns, counts_b.data(), displs_b.data(), MPI_DOUBLE, pack.data(), counts_a.data(),
-                    displs_a.data(), MPI_DOUBLE, mpi_comm);
+      MPI_Alltoallv(columns,
+                    counts_b.data(),
+                    displs_b.data(),
+                    MPI_DOUBLE,
+                    pack.data(),
+                    counts_a.data(),
+                    displs_a.data(),
+                    MPI_DOUBLE,
+                    mpi_comm);
       const int rows = row_size[rank];
       for (int r = 0; r < n_ranks; ++r)
         {
@@ -305,7 +369,8 @@ namespace fdas
       const AxisOperator &olast  = ops[L];
       const std::size_t   n_last = olast.n;
       const int           nc     = col_size[rank];
-      // Eigenvalue sum of the first dim-1 axes (except the tridiagonal one) of global column J.
+      // Eigenvalue sum of the first dim-1 axes (except the tridiagonal one) of
+      // global column J.
       auto column_shift = [&](std::size_t J, const int skip) {
         double s = 0;
         for (unsigned int d = 0; d < L; ++d)
@@ -336,7 +401,15 @@ namespace fdas
                     x                = (den != 0.0 ? x * scale / den : 0.0);
                   }
               else
-                thomas(columns + j, nc, olast, a, b, shift, scale, thomas_c, thomas_d);
+                thomas(columns + j,
+                       nc,
+                       olast,
+                       a,
+                       b,
+                       shift,
+                       scale,
+                       thomas_c,
+                       thomas_d);
             }
           if (column_backward)
             fftw_execute(column_backward);
@@ -344,7 +417,8 @@ namespace fdas
         }
       else
         {
-          // Tridiagonal axis t among the local ones: back to slabs, last axis now spectral.
+          // Tridiagonal axis t among the local ones: back to slabs, last axis
+          // now spectral.
           transpose_to_slabs();
           const unsigned int t      = tridiagonal_axis;
           std::size_t        stride = 1;
@@ -356,8 +430,17 @@ namespace fdas
               {
                 if ((J / stride) % ops[t].n != 0)
                   continue; // one call per line along t
-                const double shift = column_shift(J, t) + olast.eigenvalues[row_begin[rank] + k];
-                thomas(buffer + J + n_columns * k, stride, ops[t], a, b, shift, scale, thomas_c, thomas_d);
+                const double shift =
+                  column_shift(J, t) + olast.eigenvalues[row_begin[rank] + k];
+                thomas(buffer + J + n_columns * k,
+                       stride,
+                       ops[t],
+                       a,
+                       b,
+                       shift,
+                       scale,
+                       thomas_c,
+                       thomas_d);
               }
           transpose_to_columns();
           if (column_backward)
@@ -382,9 +465,9 @@ namespace fdas
         fftw_execute(forward_plan);
 
       // Pad to three axes so one loop nest serves 2D and 3D.
-      std::array<unsigned int, 3>        n{{1, 1, 1}};
-      std::array<const double *, 3>      lam;
-      static const double                zero = 0;
+      std::array<unsigned int, 3>   n{{1, 1, 1}};
+      std::array<const double *, 3> lam;
+      static const double           zero = 0;
       for (unsigned int d = 0; d < 3; ++d)
         lam[d] = &zero;
       for (unsigned int d = 0; d < dim; ++d)
@@ -405,7 +488,8 @@ namespace fdas
                   for (unsigned int i = 0; i < n[0]; ++i, ++idx)
                     {
                       const double den = a - b * (ljk + lam[0][i]);
-                      buffer[idx]      = (den != 0.0 ? buffer[idx] * scale / den : 0.0);
+                      buffer[idx] =
+                        (den != 0.0 ? buffer[idx] * scale / den : 0.0);
                     }
                 }
             }
@@ -413,12 +497,12 @@ namespace fdas
       else
         {
           // Thomas algorithm along the tridiagonal axis t for every line.
-          const unsigned int  t  = tridiagonal_axis;
-          const AxisOperator &op = ops[t];
+          const unsigned int         t  = tridiagonal_axis;
+          const AxisOperator        &op = ops[t];
           std::array<std::size_t, 3> stride{{1, 1, 1}};
-          stride[0] = 1;
-          stride[1] = n[0];
-          stride[2] = std::size_t(n[0]) * n[1];
+          stride[0]                     = 1;
+          stride[1]                     = n[0];
+          stride[2]                     = std::size_t(n[0]) * n[1];
           std::array<unsigned int, 3> m = n;
           m[t]                          = 1;
           for (unsigned int k = 0; k < m[2]; ++k)
@@ -430,24 +514,29 @@ namespace fdas
                   for (unsigned int d = 0; d < dim; ++d)
                     if (d != t)
                       shift += lam[d][l[d]];
-                  const std::size_t base = i * stride[0] + j * stride[1] + k * stride[2];
-                  const std::size_t s    = stride[t];
-                  const unsigned int nt  = op.n;
+                  const std::size_t base =
+                    i * stride[0] + j * stride[1] + k * stride[2];
+                  const std::size_t  s  = stride[t];
+                  const unsigned int nt = op.n;
                   // Forward sweep.
                   double diag0 = a - b * (shift + op.diag[0]);
                   thomas_c[0]  = (nt > 1 ? -b * op.upper[0] / diag0 : 0.0);
                   thomas_d[0]  = buffer[base] * scale / diag0;
                   for (unsigned int q = 1; q < nt; ++q)
                     {
-                      const double lo  = -b * op.lower[q];
-                      const double den = a - b * (shift + op.diag[q]) - lo * thomas_c[q - 1];
-                      thomas_c[q]      = (q + 1 < nt ? -b * op.upper[q] / den : 0.0);
-                      thomas_d[q]      = (buffer[base + q * s] * scale - lo * thomas_d[q - 1]) / den;
+                      const double lo = -b * op.lower[q];
+                      const double den =
+                        a - b * (shift + op.diag[q]) - lo * thomas_c[q - 1];
+                      thomas_c[q] = (q + 1 < nt ? -b * op.upper[q] / den : 0.0);
+                      thomas_d[q] =
+                        (buffer[base + q * s] * scale - lo * thomas_d[q - 1]) /
+                        den;
                     }
                   // Back substitution.
                   buffer[base + (nt - 1) * s] = thomas_d[nt - 1];
                   for (int q = int(nt) - 2; q >= 0; --q)
-                    buffer[base + q * s] = thomas_d[q] - thomas_c[q] * buffer[base + (q + 1) * s];
+                    buffer[base + q * s] =
+                      thomas_d[q] - thomas_c[q] * buffer[base + (q + 1) * s];
                 }
         }
 
@@ -456,14 +545,19 @@ namespace fdas
     }
 
     AxisDiscretization
-    second_difference(const unsigned int n, const AxisEnd low, const AxisEnd high, const bool face,
-                    const bool tridiagonal, const bool quadratic, const double h)
+    second_difference(const unsigned int n,
+                      const AxisEnd      low,
+                      const AxisEnd      high,
+                      const bool         face,
+                      const bool         tridiagonal,
+                      const bool         quadratic,
+                      const double       h)
     {
       AxisDiscretization s;
-      AxisOperator     &op  = s.op;
-      const double      ih2 = 1.0 / (h * h);
-      const double      pi  = M_PI;
-      auto eig = [&](const unsigned int m, const auto &theta) {
+      AxisOperator      &op  = s.op;
+      const double       ih2 = 1.0 / (h * h);
+      const double       pi  = M_PI;
+      auto               eig = [&](const unsigned int m, const auto &theta) {
         op.n = m;
         op.eigenvalues.resize(m);
         for (unsigned int k = 0; k < m; ++k)
@@ -479,7 +573,8 @@ namespace fdas
           s.end            = n;
           return s;
         }
-      const bool lD = (low == AxisEnd::dirichlet), hD = (high == AxisEnd::dirichlet);
+      const bool lD    = (low == AxisEnd::dirichlet),
+                 hD    = (high == AxisEnd::dirichlet);
       op.normalization = 2.0 * n;
       if (face)
         {
@@ -521,10 +616,11 @@ namespace fdas
           op.lower.assign(n, ih2);
           op.upper.assign(n, ih2);
           op.diag.assign(n, -2 * ih2);
-          const double dq = quadratic ? -4.0 : -3.0, oq = quadratic ? 4.0 / 3.0 : 1.0;
-          op.diag[0]     = (lD ? dq : -1.0) * ih2;
-          op.upper[0]    = (lD ? oq : 1.0) * ih2;
-          op.diag[n - 1] = (hD ? dq : -1.0) * ih2;
+          const double dq = quadratic ? -4.0 : -3.0,
+                       oq = quadratic ? 4.0 / 3.0 : 1.0;
+          op.diag[0]      = (lD ? dq : -1.0) * ih2;
+          op.upper[0]     = (lD ? oq : 1.0) * ih2;
+          op.diag[n - 1]  = (hD ? dq : -1.0) * ih2;
           op.lower[n - 1] = (hD ? oq : 1.0) * ih2;
           op.lower[0]     = 0;
           op.upper[n - 1] = 0;

@@ -8,10 +8,11 @@ namespace fdas
     void
     NeoHookean<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
-      PerMaterialValue::declare(prm,
-                                "Shear modulus",
-                                "1000",
-                                "Nondimensional shear modulus G = G_bar/(rho_f U_c^2).");
+      PerMaterialValue::declare(
+        prm,
+        "Shear modulus",
+        "1000",
+        "Nondimensional shear modulus G = G_bar/(rho_f U_c^2).");
       PerMaterialValue::declare(
         prm,
         "Volumetric penalty",

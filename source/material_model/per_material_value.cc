@@ -17,8 +17,10 @@ namespace fdas
       prm.declare_entry(
         name,
         default_value,
-        dealii::Patterns::List(dealii::Patterns::Double(positive ? 0. : -dealii::Patterns::Double::max_double_value),
-                               1),
+        dealii::Patterns::List(
+          dealii::Patterns::Double(
+            positive ? 0. : -dealii::Patterns::Double::max_double_value),
+          1),
         documentation +
           " One value for all material ids, or a comma-separated list: "
           "the i-th value is for material id i.");

@@ -9,10 +9,11 @@ namespace fdas
     void
     StVenantKirchhoff<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
-      PerMaterialValue::declare(prm,
-                                "Shear modulus",
-                                "500",
-                                "Nondimensional shear modulus mu_s/(rho_f U_c^2).");
+      PerMaterialValue::declare(
+        prm,
+        "Shear modulus",
+        "500",
+        "Nondimensional shear modulus mu_s/(rho_f U_c^2).");
       PerMaterialValue::declare(prm,
                                 "Poisson ratio",
                                 "0.4",
@@ -28,11 +29,10 @@ namespace fdas
       poisson.parse(prm, "Poisson ratio", path + "Poisson ratio");
       for (const double nu : poisson.all())
         if (nu >= 0.5)
-            throw InputError(path + "Poisson ratio",
-                             "must be below 0.5 (got " +
-                               short_string(nu) +
-                               "); use neo-Hookean with a large volumetric "
-                               "penalty for nearly incompressible solids");
+          throw InputError(path + "Poisson ratio",
+                           "must be below 0.5 (got " + short_string(nu) +
+                             "); use neo-Hookean with a large volumetric "
+                             "penalty for nearly incompressible solids");
     }
 
     template class StVenantKirchhoff<2>;

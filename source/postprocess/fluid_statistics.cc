@@ -13,16 +13,17 @@ namespace fdas
   {
     /**
      * Fluid diagnostics and the rigid-body forces:
-     *   fluid_kinetic_energy = 1/2 int |u|^2 (sum over the velocity unknowns times h^dim),
-     *   enstrophy            = 1/2 int |omega|^2 (MAC vorticity on the edges),
-     *   max_divergence       = max over cells |div u| of the current field (after the
-     *                          direct-forcing correction, so not at round-off with bodies),
-     *   cfl, dt              = of the last step;
-     * per rigid body NAME: drag(NAME), lift(NAME) [, force_z(NAME)] (the force of the
-     * fluid on the body times 'Force scale'), torque(NAME) (z component, 2D; torque_x,y,z
-     * in 3D), c_D(NAME), c_L(NAME) = 2 F / (U_ref^2 L_ref), slip(NAME) = max |u*(X) - u_s|;
-     * with more than one body also the sums drag(total), lift(total), c_D(total),
-     * c_L(total) (coefficients with the first body's reference values and force scale).
+     *   fluid_kinetic_energy = 1/2 int |u|^2 (sum over the velocity unknowns
+     * times h^dim), enstrophy            = 1/2 int |omega|^2 (MAC vorticity on
+     * the edges), max_divergence       = max over cells |div u| of the current
+     * field (after the direct-forcing correction, so not at round-off with
+     * bodies), cfl, dt              = of the last step; per rigid body NAME:
+     * drag(NAME), lift(NAME) [, force_z(NAME)] (the force of the fluid on the
+     * body times 'Force scale'), torque(NAME) (z component, 2D; torque_x,y,z in
+     * 3D), c_D(NAME), c_L(NAME) = 2 F / (U_ref^2 L_ref), slip(NAME) = max
+     * |u*(X) - u_s|; with more than one body also the sums drag(total),
+     * lift(total), c_D(total), c_L(total) (coefficients with the first body's
+     * reference values and force scale).
      */
     template <int dim>
     class FluidStatistics : public Interface<dim>
@@ -37,11 +38,12 @@ namespace fdas
       {
         const auto *fluid = sim.fluid();
         if (fluid == nullptr)
-          throw InputError("Postprocess/List of postprocessors",
-                           "'fluid statistics' needs the fluid; set 'Enable fluid = true'");
-        const MPI_Comm comm = sim.communicator();
-        const double   h = fluid->grid().h(), hd = std::pow(h, dim);
-        double         ke = 0, ens = 0, divmax = 0;
+          throw InputError(
+            "Postprocess/List of postprocessors",
+            "'fluid statistics' needs the fluid; set 'Enable fluid = true'");
+        const MPI_Comm       comm = sim.communicator();
+        const double         h = fluid->grid().h(), hd = std::pow(h, dim);
+        double               ke = 0, ens = 0, divmax = 0;
         std::array<int, dim> lo, hi;
         for (unsigned int c = 0; c < dim; ++c)
           {
@@ -57,8 +59,8 @@ namespace fdas
           double d = 0;
           for (unsigned int c = 0; c < dim; ++c)
             {
-              const auto  L = fluid->lattice(c);
-              const auto &u = fluid->velocity(c);
+              const auto           L = fluid->lattice(c);
+              const auto          &u = fluid->velocity(c);
               std::array<int, dim> r = l;
               r[c] += 1;
               d += (u[L.index(r)] - u[L.index(l)]) / h;
@@ -79,7 +81,7 @@ namespace fdas
         stats.add_value("cfl", fluid->cfl());
         stats.add_value("dt", fluid->time_step());
 
-        const auto &bodies = sim.rigid_bodies();
+        const auto            &bodies = sim.rigid_bodies();
         dealii::Tensor<1, dim> total;
         for (const auto &b : bodies)
           {
@@ -94,7 +96,8 @@ namespace fdas
               stats.add_value("torque" + n, b->force_scale() * b->torque()[2]);
             else
               for (unsigned int k = 0; k < 3; ++k)
-                stats.add_value(std::string("torque_") + "xyz"[k] + n, b->force_scale() * b->torque()[k]);
+                stats.add_value(std::string("torque_") + "xyz"[k] + n,
+                                b->force_scale() * b->torque()[k]);
             stats.add_value("c_D" + n, b->coefficient_scale() * F[0]);
             stats.add_value("c_L" + n, b->coefficient_scale() * F[1]);
             stats.add_value("slip" + n, b->slip());
@@ -103,8 +106,10 @@ namespace fdas
           {
             stats.add_value("drag(total)", bodies[0]->force_scale() * total[0]);
             stats.add_value("lift(total)", bodies[0]->force_scale() * total[1]);
-            stats.add_value("c_D(total)", bodies[0]->coefficient_scale() * total[0]);
-            stats.add_value("c_L(total)", bodies[0]->coefficient_scale() * total[1]);
+            stats.add_value("c_D(total)",
+                            bodies[0]->coefficient_scale() * total[0]);
+            stats.add_value("c_L(total)",
+                            bodies[0]->coefficient_scale() * total[1]);
           }
       }
     };
@@ -121,9 +126,12 @@ namespace fdas
       static void
       declare_parameters(dealii::ParameterHandler &prm)
       {
-        prm.declare_entry("Exact velocity", dim == 2 ? "0; 0" : "0; 0; 0", dealii::Patterns::Anything(),
-                          "dim expressions in x, y, [z,] t separated by ';' (pi and the "
-                          "constant Re, the fluid's Reynolds number, are known).");
+        prm.declare_entry(
+          "Exact velocity",
+          dim == 2 ? "0; 0" : "0; 0; 0",
+          dealii::Patterns::Anything(),
+          "dim expressions in x, y, [z,] t separated by ';' (pi and the "
+          "constant Re, the fluid's Reynolds number, are known).");
       }
 
       void
@@ -136,22 +144,27 @@ namespace fdas
       initialize(const Simulator<dim> &sim) override
       {
         if (sim.fluid() == nullptr)
-          throw InputError("Postprocess/List of postprocessors",
-                           "'velocity error' needs the fluid; set 'Enable fluid = true'");
+          throw InputError(
+            "Postprocess/List of postprocessors",
+            "'velocity error' needs the fluid; set 'Enable fluid = true'");
         exact = std::make_unique<dealii::FunctionParser<dim>>(dim);
         const std::string vars = (dim == 2 ? "x,y,t" : "x,y,z,t");
         try
           {
-            exact->initialize(vars, expression,
-                              {{"pi", M_PI}, {"Re", sim.fluid()->reynolds_number()}}, true);
+            exact->initialize(vars,
+                              expression,
+                              {{"pi", M_PI},
+                               {"Re", sim.fluid()->reynolds_number()}},
+                              true);
             for (unsigned int c = 0; c < dim; ++c)
               exact->value(dealii::Point<dim>(), c);
           }
         catch (...)
           {
             throw InputError("Postprocess/velocity error/Exact velocity",
-                             "cannot parse '" + expression + "' as " + std::to_string(dim) +
-                               " expressions in " + vars + " separated by ';'");
+                             "cannot parse '" + expression + "' as " +
+                               std::to_string(dim) + " expressions in " + vars +
+                               " separated by ';'");
           }
       }
 
@@ -160,7 +173,7 @@ namespace fdas
       {
         const auto *fluid = sim.fluid();
         exact->set_time(sim.time());
-        double              emax = 0, esum = 0, n = 0;
+        double               emax = 0, esum = 0, n = 0;
         std::array<int, dim> lo, hi;
         for (unsigned int c = 0; c < dim; ++c)
           {
@@ -168,32 +181,35 @@ namespace fdas
             const auto  L = fluid->lattice(c);
             const auto &u = fluid->velocity(c);
             for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
-              const double e = std::abs(u[L.index(l)] - exact->value(L.position(l), c));
-              emax           = std::max(emax, e);
+              const double e =
+                std::abs(u[L.index(l)] - exact->value(L.position(l), c));
+              emax = std::max(emax, e);
               esum += e * e;
               n += 1;
             });
           }
         const MPI_Comm comm = sim.communicator();
-        emax = dealii::Utilities::MPI::max(emax, comm);
-        esum = dealii::Utilities::MPI::sum(esum, comm);
-        n    = dealii::Utilities::MPI::sum(n, comm);
+        emax                = dealii::Utilities::MPI::max(emax, comm);
+        esum                = dealii::Utilities::MPI::sum(esum, comm);
+        n                   = dealii::Utilities::MPI::sum(n, comm);
         stats.add_value("velocity_error", emax);
         stats.add_value("velocity_error_rms", std::sqrt(esum / n));
       }
 
     private:
-      std::string                                   expression;
-      std::unique_ptr<dealii::FunctionParser<dim>>  exact;
+      std::string                                  expression;
+      std::unique_ptr<dealii::FunctionParser<dim>> exact;
     };
   } // namespace Postprocess
 } // namespace fdas
 
-FDAS_REGISTER_POSTPROCESSOR(fdas::Postprocess::FluidStatistics,
-                            "fluid statistics",
-                            "fluid kinetic energy, enstrophy, max divergence, CFL, dt; "
-                            "drag, lift, torque and force coefficients of the rigid bodies")
-FDAS_REGISTER_POSTPROCESSOR(fdas::Postprocess::VelocityError,
-                            "velocity error",
-                            "max and rms difference of the fluid velocity from an exact "
-                            "solution given as expressions (velocity_error, velocity_error_rms)")
+FDAS_REGISTER_POSTPROCESSOR(
+  fdas::Postprocess::FluidStatistics,
+  "fluid statistics",
+  "fluid kinetic energy, enstrophy, max divergence, CFL, dt; "
+  "drag, lift, torque and force coefficients of the rigid bodies")
+FDAS_REGISTER_POSTPROCESSOR(
+  fdas::Postprocess::VelocityError,
+  "velocity error",
+  "max and rms difference of the fluid velocity from an exact "
+  "solution given as expressions (velocity_error, velocity_error_rms)")

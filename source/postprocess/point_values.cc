@@ -12,12 +12,13 @@ namespace fdas
     void
     PointValues<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
-      prm.declare_entry("Points",
-                        "",
-                        dealii::Patterns::Anything(),
-                        "Named reference points, 'NAME: x, y[, z]' separated by "
-                        "';', e.g. 'A: 0.6, 0.2'. Each gives columns u_x(NAME), "
-                        "u_y(NAME)[, u_z(NAME)].");
+      prm.declare_entry(
+        "Points",
+        "",
+        dealii::Patterns::Anything(),
+        "Named reference points, 'NAME: x, y[, z]' separated by "
+        "';', e.g. 'A: 0.6, 0.2'. Each gives columns u_x(NAME), "
+        "u_y(NAME)[, u_z(NAME)].");
     }
 
     template <int dim>
@@ -25,12 +26,15 @@ namespace fdas
     PointValues<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
       const std::string path = "Postprocess/point values/Points";
-      for (const auto &entry : dealii::Utilities::split_string_list(prm.get("Points"), ';'))
+      for (const auto &entry :
+           dealii::Utilities::split_string_list(prm.get("Points"), ';'))
         {
           const auto parts = dealii::Utilities::split_string_list(entry, ':');
           if (parts.size() != 2 || parts[0].empty())
-            throw InputError(path, "entry '" + entry + "' is not of the form 'NAME: x, y" +
-                                     (dim == 3 ? ", z'" : "'"));
+            throw InputError(path,
+                             "entry '" + entry +
+                               "' is not of the form 'NAME: x, y" +
+                               (dim == 3 ? ", z'" : "'"));
           std::vector<double> xs;
           try
             {
@@ -39,13 +43,16 @@ namespace fdas
             }
           catch (...)
             {
-              throw InputError(path, "coordinates '" + parts[1] + "' are not numbers");
+              throw InputError(path,
+                               "coordinates '" + parts[1] +
+                                 "' are not numbers");
             }
           if (xs.size() != dim)
-            throw InputError(path, "point '" + parts[0] + "' has " +
-                                     std::to_string(xs.size()) + " coordinates; a " +
-                                     std::to_string(dim) + "D scene needs " +
-                                     std::to_string(dim));
+            throw InputError(path,
+                             "point '" + parts[0] + "' has " +
+                               std::to_string(xs.size()) + " coordinates; a " +
+                               std::to_string(dim) + "D scene needs " +
+                               std::to_string(dim));
           dealii::Point<dim> p;
           for (unsigned int d = 0; d < dim; ++d)
             p[d] = xs[d];
@@ -53,8 +60,9 @@ namespace fdas
           points.push_back(p);
         }
       if (points.empty())
-        throw InputError(path, "is empty; give at least one point or remove "
-                               "'point values' from the list of postprocessors");
+        throw InputError(path,
+                         "is empty; give at least one point or remove "
+                         "'point values' from the list of postprocessors");
     }
 
     template <int dim>
@@ -77,7 +85,8 @@ namespace fdas
         {
           const auto u = sim.solid()->point_displacement(points[i]);
           for (unsigned int c = 0; c < dim; ++c)
-            stats.add_value(std::string("u_") + axes[c] + "(" + names[i] + ")", u[c]);
+            stats.add_value(std::string("u_") + axes[c] + "(" + names[i] + ")",
+                            u[c]);
         }
     }
 

@@ -30,25 +30,36 @@ namespace fdas
       static void
       declare_parameters(dealii::ParameterHandler &prm)
       {
-        prm.declare_entry("Reference file", "tests/data/ghia_re100.csv", dealii::Patterns::Anything(),
-                          "Table 'LINE, coordinate, value' (relative paths: to the working "
-                          "directory, else to the fdas source directory).");
-        prm.declare_entry("Vertical line x", "0.5", dealii::Patterns::Double(), "x of the u_vertical line.");
-        prm.declare_entry("Horizontal line y", "0.5", dealii::Patterns::Double(), "y of the v_horizontal line.");
+        prm.declare_entry(
+          "Reference file",
+          "tests/data/ghia_re100.csv",
+          dealii::Patterns::Anything(),
+          "Table 'LINE, coordinate, value' (relative paths: to the working "
+          "directory, else to the fdas source directory).");
+        prm.declare_entry("Vertical line x",
+                          "0.5",
+                          dealii::Patterns::Double(),
+                          "x of the u_vertical line.");
+        prm.declare_entry("Horizontal line y",
+                          "0.5",
+                          dealii::Patterns::Double(),
+                          "y of the v_horizontal line.");
       }
 
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
         std::string file = prm.get("Reference file");
-        if (!std::filesystem::exists(file) && std::filesystem::path(file).is_relative())
+        if (!std::filesystem::exists(file) &&
+            std::filesystem::path(file).is_relative())
           file = std::string(FDAS_SOURCE_DIR) + "/" + file;
         std::ifstream in(file);
         if (!in)
           throw InputError("Postprocess/profile deviation/Reference file",
                            "cannot open '" + prm.get("Reference file") + "'");
-        const double xv = prm.get_double("Vertical line x"), yh = prm.get_double("Horizontal line y");
-        std::string  line;
+        const double xv = prm.get_double("Vertical line x"),
+                     yh = prm.get_double("Horizontal line y");
+        std::string line;
         while (std::getline(in, line))
           {
             if (line.empty() || line[0] == '#')
@@ -58,10 +69,14 @@ namespace fdas
             std::getline(s, name, ',');
             std::getline(s, a, ',');
             std::getline(s, b, ',');
-            const unsigned int c = (name == "u_vertical" ? 0 : name == "v_horizontal" ? 1 : 99);
+            const unsigned int c = (name == "u_vertical"   ? 0 :
+                                    name == "v_horizontal" ? 1 :
+                                                             99);
             if (c == 99)
-              throw InputError("Postprocess/profile deviation/Reference file",
-                               "line '" + line + "': the first entry must be u_vertical or v_horizontal");
+              throw InputError(
+                "Postprocess/profile deviation/Reference file",
+                "line '" + line +
+                  "': the first entry must be u_vertical or v_horizontal");
             dealii::Point<dim> p;
             p[0] = (c == 0 ? xv : std::stod(a));
             p[1] = (c == 0 ? std::stod(a) : yh);
@@ -77,8 +92,9 @@ namespace fdas
       {
         const auto *fluid = sim.fluid();
         if (fluid == nullptr)
-          throw InputError("Postprocess/List of postprocessors",
-                           "'profile deviation' needs the fluid; set 'Enable fluid = true'");
+          throw InputError(
+            "Postprocess/List of postprocessors",
+            "'profile deviation' needs the fluid; set 'Enable fluid = true'");
         // Keep the interior points only (the end points are the boundary data).
         for (unsigned int c = 0; c < 2; ++c)
           {
@@ -89,7 +105,8 @@ namespace fdas
                 bool inside = true;
                 for (unsigned int a = 0; a < dim; ++a)
                   {
-                    const double lo = fluid->grid().origin()[a], hi = lo + fluid->grid().length(a);
+                    const double lo = fluid->grid().origin()[a],
+                                 hi = lo + fluid->grid().length(a);
                     const double x  = points[c][i][a];
                     inside &= (x > lo + 1e-12 && x < hi - 1e-12);
                   }
@@ -114,7 +131,9 @@ namespace fdas
               continue;
             Coupling::KernelInterpolation<dim> interp;
             interp.select_kernel("linear hat");
-            interp.reinit(sim.fluid()->lattice(c), points[c], sim.communicator());
+            interp.reinit(sim.fluid()->lattice(c),
+                          points[c],
+                          sim.communicator());
             std::vector<double> u;
             interp.interpolate(sim.fluid()->velocity(c), u);
             for (std::size_t i = 0; i < u.size(); ++i)
@@ -130,7 +149,8 @@ namespace fdas
   } // namespace Postprocess
 } // namespace fdas
 
-FDAS_REGISTER_POSTPROCESSOR(fdas::Postprocess::ProfileDeviation,
-                            "profile deviation",
-                            "maximum deviation of velocity profiles on a vertical and a horizontal "
-                            "line from a table (Ghia et al. for the cavity): max_profile_deviation")
+FDAS_REGISTER_POSTPROCESSOR(
+  fdas::Postprocess::ProfileDeviation,
+  "profile deviation",
+  "maximum deviation of velocity profiles on a vertical and a horizontal "
+  "line from a table (Ghia et al. for the cavity): max_profile_deviation")

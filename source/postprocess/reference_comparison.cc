@@ -29,11 +29,12 @@ namespace fdas
         "(the absolute error for a zero reference) exceeds it. "
         "mean and amplitude are (max + min)/2 and (max - min)/2 over the last "
         "full period, frequency counts upward crossings of the mean.");
-      prm.declare_entry("Analysis start time",
-                        "0",
-                        dealii::Patterns::Double(0),
-                        "Only statistics rows at or after this time enter mean, "
-                        "amplitude, frequency, max and min.");
+      prm.declare_entry(
+        "Analysis start time",
+        "0",
+        dealii::Patterns::Double(0),
+        "Only statistics rows at or after this time enter mean, "
+        "amplitude, frequency, max and min.");
     }
 
     template <int dim>
@@ -44,9 +45,9 @@ namespace fdas
       for (const auto &entry :
            dealii::Utilities::split_string_list(prm.get("Quantities"), ';'))
         {
-          std::istringstream  in(entry);
-          Quantity            q;
-          std::string         ref, tol;
+          std::istringstream in(entry);
+          Quantity           q;
+          std::string        ref, tol;
           in >> q.column >> q.operation >> ref >> tol;
           if (!tol.empty())
             {
@@ -56,19 +57,23 @@ namespace fdas
                 }
               catch (...)
                 {
-                  throw InputError(path, "tolerance '" + tol + "' is not a number");
+                  throw InputError(path,
+                                   "tolerance '" + tol + "' is not a number");
                 }
               if (ref == "none")
-                throw InputError(path, "entry '" + entry + "' has a tolerance but no reference");
+                throw InputError(path,
+                                 "entry '" + entry +
+                                   "' has a tolerance but no reference");
             }
-          const std::vector<std::string> ops = {"final", "mean", "amplitude",
-                                                "frequency", "max", "min"};
+          const std::vector<std::string> ops = {
+            "final", "mean", "amplitude", "frequency", "max", "min"};
           if (q.column.empty() || ref.empty() ||
               std::find(ops.begin(), ops.end(), q.operation) == ops.end())
-            throw InputError(path,
-                             "entry '" + entry +
-                               "' is not 'COLUMN OPERATION REFERENCE' with OPERATION "
-                               "in final|mean|amplitude|frequency|max|min");
+            throw InputError(
+              path,
+              "entry '" + entry +
+                "' is not 'COLUMN OPERATION REFERENCE' with OPERATION "
+                "in final|mean|amplitude|frequency|max|min");
           if (ref != "none")
             {
               try
@@ -77,14 +82,17 @@ namespace fdas
                 }
               catch (...)
                 {
-                  throw InputError(path, "reference '" + ref + "' is not a number or 'none'");
+                  throw InputError(path,
+                                   "reference '" + ref +
+                                     "' is not a number or 'none'");
                 }
             }
           quantities.push_back(q);
         }
       if (quantities.empty())
-        throw InputError(path, "is empty; list at least one quantity or remove "
-                               "'reference comparison' from the postprocessors");
+        throw InputError(path,
+                         "is empty; list at least one quantity or remove "
+                         "'reference comparison' from the postprocessors");
       start_time = prm.get_double("Analysis start time");
     }
 
@@ -94,7 +102,7 @@ namespace fdas
                                                 const std::vector<double> &y,
                                                 const double               t0)
     {
-      const double nan = std::numeric_limits<double>::quiet_NaN();
+      const double        nan = std::numeric_limits<double>::quiet_NaN();
       std::vector<double> ts, ys;
       for (std::size_t i = 0; i < t.size(); ++i)
         if (t[i] >= t0 - 1e-12)
@@ -104,14 +112,15 @@ namespace fdas
           }
       if (ts.size() < 3)
         return {nan, nan, nan};
-      const auto [mn, mx] = std::minmax_element(ys.begin(), ys.end());
-      const double mid    = 0.5 * (*mn + *mx);
+      const auto [mn, mx]          = std::minmax_element(ys.begin(), ys.end());
+      const double             mid = 0.5 * (*mn + *mx);
       std::vector<double>      crossings;
       std::vector<std::size_t> crossing_index;
       for (std::size_t i = 1; i < ts.size(); ++i)
         if (ys[i - 1] < mid && ys[i] >= mid)
           {
-            crossings.push_back(ts[i - 1] + (mid - ys[i - 1]) / (ys[i] - ys[i - 1]) *
+            crossings.push_back(ts[i - 1] + (mid - ys[i - 1]) /
+                                              (ys[i] - ys[i - 1]) *
                                               (ts[i] - ts[i - 1]));
             crossing_index.push_back(i);
           }
@@ -122,7 +131,8 @@ namespace fdas
       // Extremes over the last full period.
       const std::size_t a = crossing_index[crossing_index.size() - 2];
       const std::size_t b = crossing_index.back();
-      const auto [lo, hi] = std::minmax_element(ys.begin() + a - 1, ys.begin() + b + 1);
+      const auto [lo, hi] =
+        std::minmax_element(ys.begin() + a - 1, ys.begin() + b + 1);
       return {0.5 * (*hi + *lo), 0.5 * (*hi - *lo), frequency};
     }
 
@@ -151,19 +161,23 @@ namespace fdas
             value = y.back();
           else if (q.operation == "max" || q.operation == "min")
             {
-              value = (q.operation == "max" ? -1 : 1) * std::numeric_limits<double>::max();
+              value = (q.operation == "max" ? -1 : 1) *
+                      std::numeric_limits<double>::max();
               for (std::size_t i = 0; i < y.size(); ++i)
                 if (t[i] >= start_time - 1e-12)
-                  value = (q.operation == "max" ? std::max(value, y[i]) : std::min(value, y[i]));
+                  value = (q.operation == "max" ? std::max(value, y[i]) :
+                                                  std::min(value, y[i]));
             }
           else
             {
               const auto p = periodic_analysis(t, y, start_time);
-              value = (q.operation == "mean" ? p[0] : q.operation == "amplitude" ? p[1] : p[2]);
+              value        = (q.operation == "mean"      ? p[0] :
+                              q.operation == "amplitude" ? p[1] :
+                                                           p[2]);
             }
           std::ostringstream line;
-          line << std::setprecision(6) << "result: " << q.column << ' ' << q.operation
-               << " = " << value << " reference = ";
+          line << std::setprecision(6) << "result: " << q.column << ' '
+               << q.operation << " = " << value << " reference = ";
           if (q.reference && *q.reference != 0)
             line << *q.reference << " relative_error = "
                  << std::abs(value - *q.reference) / std::abs(*q.reference);
@@ -174,19 +188,22 @@ namespace fdas
           out << line.str() << '\n';
           if (q.tolerance)
             {
-              const double error = (*q.reference == 0) ?
-                                     std::abs(value) :
-                                     std::abs(value - *q.reference) / std::abs(*q.reference);
-              const bool   ok = (error <= *q.tolerance);
+              const double error =
+                (*q.reference == 0) ?
+                  std::abs(value) :
+                  std::abs(value - *q.reference) / std::abs(*q.reference);
+              const bool ok = (error <= *q.tolerance);
               out << "check: " << q.column << ' ' << q.operation
-                  << (*q.reference == 0 ? " absolute" : " relative") << " error <= "
-                  << *q.tolerance << ": " << (ok ? "passed" : "FAILED") << '\n';
+                  << (*q.reference == 0 ? " absolute" : " relative")
+                  << " error <= " << *q.tolerance << ": "
+                  << (ok ? "passed" : "FAILED") << '\n';
               if (!ok)
                 {
                   std::ostringstream f;
-                  f << std::setprecision(6) << q.column << ' ' << q.operation << " = "
-                    << value << " against " << *q.reference << " (error " << error
-                    << ", tolerance " << *q.tolerance << ")";
+                  f << std::setprecision(6) << q.column << ' ' << q.operation
+                    << " = " << value << " against " << *q.reference
+                    << " (error " << error << ", tolerance " << *q.tolerance
+                    << ")";
                   failures += (failures.empty() ? "" : "; ") + f.str();
                 }
             }
@@ -200,7 +217,8 @@ namespace fdas
   } // namespace Postprocess
 } // namespace fdas
 
-FDAS_REGISTER_POSTPROCESSOR(fdas::Postprocess::ReferenceComparison,
-                            "reference comparison",
-                            "benchmark 'result:' lines: final value, mean, amplitude, "
-                            "frequency of statistics columns against reference values")
+FDAS_REGISTER_POSTPROCESSOR(
+  fdas::Postprocess::ReferenceComparison,
+  "reference comparison",
+  "benchmark 'result:' lines: final value, mean, amplitude, "
+  "frequency of statistics columns against reference values")

@@ -19,7 +19,8 @@ namespace fdas
           names.push_back(column);
         }
       if (current.size() <= it->second)
-        current.resize(it->second + 1, std::numeric_limits<double>::quiet_NaN());
+        current.resize(it->second + 1,
+                       std::numeric_limits<double>::quiet_NaN());
       current[it->second] = value;
     }
 
@@ -45,8 +46,9 @@ namespace fdas
       if (it == index.end())
         return values;
       for (const auto &row : rows)
-        values.push_back(it->second < row.size() ? row[it->second] :
-                                                   std::numeric_limits<double>::quiet_NaN());
+        values.push_back(it->second < row.size() ?
+                           row[it->second] :
+                           std::numeric_limits<double>::quiet_NaN());
       return values;
     }
 
@@ -63,8 +65,9 @@ namespace fdas
             {
               for (std::size_t c = 0; c < names.size(); ++c)
                 out << (c ? " " : "")
-                    << (c < rows[r].size() ? rows[r][c] :
-                                             std::numeric_limits<double>::quiet_NaN());
+                    << (c < rows[r].size() ?
+                          rows[r][c] :
+                          std::numeric_limits<double>::quiet_NaN());
               out << '\n';
             }
         }
@@ -85,7 +88,8 @@ namespace fdas
         {
           for (std::size_t c = 0; c < names.size(); ++c)
             out << (c ? " " : "")
-                << (c < row.size() ? row[c] : std::numeric_limits<double>::quiet_NaN());
+                << (c < row.size() ? row[c] :
+                                     std::numeric_limits<double>::quiet_NaN());
           out << '\n';
         }
     }

@@ -14,11 +14,12 @@ namespace fdas
     void
     Visualization<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
-      prm.declare_entry("Interval",
-                        "0.1",
-                        dealii::Patterns::Double(0),
-                        "Write ParaView files every this much time (0: every "
-                        "statistics step). The first and the last state are always written.");
+      prm.declare_entry(
+        "Interval",
+        "0.1",
+        dealii::Patterns::Double(0),
+        "Write ParaView files every this much time (0: every "
+        "statistics step). The first and the last state are always written.");
     }
 
     template <int dim>
@@ -32,7 +33,7 @@ namespace fdas
     void
     Visualization<dim>::execute(const Simulator<dim> &sim, Statistics &)
     {
-      const double eps  = 1e-9 * sim.time_step();
+      const double eps = 1e-9 * sim.time_step();
       if (sim.time() + eps < next_time && !sim.is_last_step())
         return;
       next_time = sim.time() + interval;
@@ -40,7 +41,8 @@ namespace fdas
         {
           sim.solid()->write_output(sim.output_directory(), index, sim.time());
           records.emplace_back(sim.time(),
-                               "solid_" + dealii::Utilities::int_to_string(index, 5) +
+                               "solid_" +
+                                 dealii::Utilities::int_to_string(index, 5) +
                                  ".pvtu");
           if (sim.is_root())
             {

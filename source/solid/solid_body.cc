@@ -1,6 +1,7 @@
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/utilities.h>
+
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
@@ -8,8 +9,8 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_cg.h>
-#include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
@@ -22,8 +23,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
-#include <sstream>
 #include <limits>
+#include <sstream>
 
 namespace fdas
 {
@@ -65,27 +66,29 @@ namespace fdas
                           Patterns::List(Patterns::Integer(0, 255), 0),
                           "Boundary ids whose displacement is held at zero "
                           "(see the geometry's boundary ids).");
-        prm.declare_entry("Material id function",
-                          "",
-                          Patterns::Anything(),
-                          "If not empty: an expression in x, y, z (reference "
-                          "coordinates of each cell's centre) whose value, rounded, "
-                          "becomes the cell's material id, e.g. 'if(x < 0.1, 1, 0)' "
-                          "for a passive head of different stiffness. Material "
-                          "parameters given as lists are indexed by this id. Empty: "
-                          "the geometry's ids (0, or the mesh file's).");
+        prm.declare_entry(
+          "Material id function",
+          "",
+          Patterns::Anything(),
+          "If not empty: an expression in x, y, z (reference "
+          "coordinates of each cell's centre) whose value, rounded, "
+          "becomes the cell's material id, e.g. 'if(x < 0.1, 1, 0)' "
+          "for a passive head of different stiffness. Material "
+          "parameters given as lists are indexed by this id. Empty: "
+          "the geometry's ids (0, or the mesh file's).");
         prm.declare_entry("Prescribed boundary ids",
                           "",
                           Patterns::List(Patterns::Integer(0, 255), 0),
                           "Boundary ids whose displacement follows 'Prescribed "
                           "displacement'.");
-        prm.declare_entry("Prescribed displacement",
-                          "0; 0; 0",
-                          Patterns::Anything(),
-                          "Displacement on the prescribed boundary ids: dim "
-                          "expressions in x, y, z (reference coordinates) and t, "
-                          "separated by ';' (deal.II FunctionParser syntax; the "
-                          "first dim are used).");
+        prm.declare_entry(
+          "Prescribed displacement",
+          "0; 0; 0",
+          Patterns::Anything(),
+          "Displacement on the prescribed boundary ids: dim "
+          "expressions in x, y, z (reference coordinates) and t, "
+          "separated by ';' (deal.II FunctionParser syntax; the "
+          "first dim are used).");
         prm.declare_entry(
           "Pin rigid body modes",
           "false",
@@ -96,11 +99,12 @@ namespace fdas
           "quasi-static solves without clamped boundaries.");
 
         prm.enter_subsection("Geometry");
-        prm.declare_entry("Model name",
-                          "box",
-                          PluginRegistry<Geometry::Interface<dim>>::selection(),
-                          PluginRegistry<Geometry::Interface<dim>>::documentation(
-                            "solid geometry"));
+        prm.declare_entry(
+          "Model name",
+          "box",
+          PluginRegistry<Geometry::Interface<dim>>::selection(),
+          PluginRegistry<Geometry::Interface<dim>>::documentation(
+            "solid geometry"));
         PluginRegistry<Geometry::Interface<dim>>::declare_parameters(prm);
         prm.leave_subsection();
 
@@ -119,38 +123,42 @@ namespace fdas
         prm.leave_subsection();
 
         prm.enter_subsection("Solver");
-        prm.declare_entry("Newton relative tolerance",
-                          "1e-10",
-                          Patterns::Double(0),
-                          "Newton stops when the residual norm falls below this "
-                          "fraction of the step's first residual norm.");
+        prm.declare_entry(
+          "Newton relative tolerance",
+          "1e-10",
+          Patterns::Double(0),
+          "Newton stops when the residual norm falls below this "
+          "fraction of the step's first residual norm.");
         prm.declare_entry("Newton absolute tolerance",
                           "1e-12",
                           Patterns::Double(0),
                           "... or below this absolute value.");
-        prm.declare_entry("Newton maximum iterations",
-                          "25",
-                          Patterns::Integer(1),
-                          "A step that needs more stops the run with a diagnosis.");
-        prm.declare_entry("Maximum step halvings",
-                          "4",
-                          Patterns::Integer(0, 20),
-                          "A time step whose Newton iteration fails is retried as "
-                          "two half steps, recursively up to this depth (0: stop at "
-                          "the first failure). The statistics column 'substeps' "
-                          "shows where this happened.");
+        prm.declare_entry(
+          "Newton maximum iterations",
+          "25",
+          Patterns::Integer(1),
+          "A step that needs more stops the run with a diagnosis.");
+        prm.declare_entry(
+          "Maximum step halvings",
+          "4",
+          Patterns::Integer(0, 20),
+          "A time step whose Newton iteration fails is retried as "
+          "two half steps, recursively up to this depth (0: stop at "
+          "the first failure). The statistics column 'substeps' "
+          "shows where this happened.");
         prm.declare_entry("Line search",
                           "true",
                           Patterns::Bool(),
                           "Backtracking on the residual norm (halving up to 12 "
                           "times); also rejects steps that invert an element.");
-        prm.declare_entry("Linear solver",
-                          "direct",
-                          Patterns::Selection("direct|cg-amg"),
-                          "direct: UMFPACK on one rank, Trilinos Amesos (MUMPS) on "
-                          "several; cg-amg: conjugate "
-                          "gradients with Trilinos ML algebraic multigrid (for "
-                          "large meshes; needs a positive definite tangent).");
+        prm.declare_entry(
+          "Linear solver",
+          "direct",
+          Patterns::Selection("direct|cg-amg"),
+          "direct: UMFPACK on one rank, Trilinos Amesos (MUMPS) on "
+          "several; cg-amg: conjugate "
+          "gradients with Trilinos ML algebraic multigrid (for "
+          "large meshes; needs a positive definite tangent).");
         prm.leave_subsection();
       }
       prm.leave_subsection();
@@ -163,15 +171,16 @@ namespace fdas
       prm.enter_subsection("Solid");
       {
         const std::string ti = prm.get("Time integrator");
-        integrator = (ti == "quasi-static" ? TimeIntegrator::quasi_static :
-                      ti == "newmark"      ? TimeIntegrator::newmark :
-                                             TimeIntegrator::implicit);
+        integrator    = (ti == "quasi-static" ? TimeIntegrator::quasi_static :
+                         ti == "newmark"      ? TimeIntegrator::newmark :
+                                                TimeIntegrator::implicit);
         density_ratio = prm.get_double("Density ratio");
         if (integrator != TimeIntegrator::quasi_static && !(density_ratio > 0))
-          throw InputError("Solid/Density ratio",
-                           "must be positive for a dynamic time integrator; "
-                           "use 'Time integrator = quasi-static' for a massless "
-                           "solid");
+          throw InputError(
+            "Solid/Density ratio",
+            "must be positive for a dynamic time integrator; "
+            "use 'Time integrator = quasi-static' for a massless "
+            "solid");
         for (const int id : Utilities::string_to_int(
                Utilities::split_string_list(prm.get("Clamped boundary ids"))))
           clamped_ids.insert(static_cast<types::boundary_id>(id));
@@ -181,19 +190,22 @@ namespace fdas
             material_id_function = std::make_unique<FunctionParser<dim>>(1);
             try
               {
-                material_id_function->initialize(FunctionParser<dim>::default_variable_names(),
-                                                 prm.get("Material id function"),
-                                                 std::map<std::string, double>());
+                material_id_function->initialize(
+                  FunctionParser<dim>::default_variable_names(),
+                  prm.get("Material id function"),
+                  std::map<std::string, double>());
               }
             catch (...)
               {
                 throw InputError("Solid/Material id function",
-                                 "cannot parse '" + prm.get("Material id function") +
+                                 "cannot parse '" +
+                                   prm.get("Material id function") +
                                    "'; use an expression in x, y, z");
               }
           }
-        for (const int id : Utilities::string_to_int(
-               Utilities::split_string_list(prm.get("Prescribed boundary ids"))))
+        for (const int id :
+             Utilities::string_to_int(Utilities::split_string_list(
+               prm.get("Prescribed boundary ids"))))
           {
             if (clamped_ids.count(id))
               throw InputError("Solid/Prescribed boundary ids",
@@ -204,13 +216,15 @@ namespace fdas
         if (!prescribed_ids.empty())
           {
             auto expressions =
-              Utilities::split_string_list(prm.get("Prescribed displacement"), ';');
+              Utilities::split_string_list(prm.get("Prescribed displacement"),
+                                           ';');
             if (expressions.size() < dim)
               throw InputError("Solid/Prescribed displacement",
                                "needs " + std::to_string(dim) +
                                  " expressions separated by ';'");
             expressions.resize(dim);
-            prescribed_displacement = std::make_unique<FunctionParser<dim>>(dim);
+            prescribed_displacement =
+              std::make_unique<FunctionParser<dim>>(dim);
             try
               {
                 prescribed_displacement->initialize(
@@ -222,22 +236,25 @@ namespace fdas
             catch (...)
               {
                 throw InputError("Solid/Prescribed displacement",
-                                 "cannot parse '" + prm.get("Prescribed displacement") +
+                                 "cannot parse '" +
+                                   prm.get("Prescribed displacement") +
                                    "'; use expressions in x, y, z and t");
               }
             if (pin_rigid_modes)
-              throw InputError("Solid/Pin rigid body modes",
-                               "the body is already held by 'Prescribed boundary "
-                               "ids'; set one of the two");
+              throw InputError(
+                "Solid/Pin rigid body modes",
+                "the body is already held by 'Prescribed boundary "
+                "ids'; set one of the two");
           }
         if (pin_rigid_modes && !clamped_ids.empty())
-          throw InputError("Solid/Pin rigid body modes",
-                           "the body is already held by 'Clamped boundary ids'; "
-                           "pinning as well over-constrains it: set one of the two");
+          throw InputError(
+            "Solid/Pin rigid body modes",
+            "the body is already held by 'Clamped boundary ids'; "
+            "pinning as well over-constrains it: set one of the two");
 
         prm.enter_subsection("Geometry");
         geometry_name = prm.get("Model name");
-        geometry = PluginRegistry<Geometry::Interface<dim>>::create(
+        geometry      = PluginRegistry<Geometry::Interface<dim>>::create(
           geometry_name, "Solid/Geometry/Model name");
         prm.enter_subsection(geometry_name);
         geometry->parse_parameters(prm);
@@ -246,7 +263,7 @@ namespace fdas
 
         prm.enter_subsection("Material model");
         material_name = prm.get("Model name");
-        material = PluginRegistry<MaterialModel::Interface<dim>>::create(
+        material      = PluginRegistry<MaterialModel::Interface<dim>>::create(
           material_name, "Solid/Material model/Model name");
         prm.enter_subsection(material_name);
         material->parse_parameters(prm);
@@ -305,11 +322,13 @@ namespace fdas
         if (material_id_function)
           for (const auto &cell : coarse.active_cell_iterators())
             {
-              const double id = std::round(material_id_function->value(cell->center()));
+              const double id =
+                std::round(material_id_function->value(cell->center()));
               if (id < 0 || id > 255)
-                throw InputError("Solid/Material id function",
-                                 "gives " + short_string(id) +
-                                   " at a cell centre; material ids are 0 ... 255");
+                throw InputError(
+                  "Solid/Material id function",
+                  "gives " + short_string(id) +
+                    " at a cell centre; material ids are 0 ... 255");
               cell->set_material_id(static_cast<types::material_id>(id));
             }
         triangulation.copy_triangulation(coarse);
@@ -341,8 +360,8 @@ namespace fdas
               std::replace(ids.begin(), ids.end(), '\n', ';');
               throw InputError("Solid/Clamped boundary ids",
                                "boundary id " + std::to_string(id) +
-                                 " does not exist on this mesh; it has " + available +
-                                 " (" + ids + ")");
+                                 " does not exist on this mesh; it has " +
+                                 available + " (" + ids + ")");
             }
           }
 
@@ -398,17 +417,15 @@ namespace fdas
       std::set<types::boundary_id> held = clamped_ids;
       held.insert(prescribed_ids.begin(), prescribed_ids.end());
       for (const auto id : held)
-        VectorTools::interpolate_boundary_values(dof_handler,
-                                                 id,
-                                                 Functions::ZeroFunction<dim>(dim),
-                                                 constraints);
+        VectorTools::interpolate_boundary_values(
+          dof_handler, id, Functions::ZeroFunction<dim>(dim), constraints);
       if (pin_rigid_modes)
         {
           // Corners of the bounding box: A (min), B (+x), C (+z, 3D).
           const auto bbox = GridTools::compute_bounding_box(triangulation);
-          Point<dim> A = bbox.get_boundary_points().first;
+          Point<dim> A    = bbox.get_boundary_points().first;
           Point<dim> B = A, C = A;
-          B[0]         = bbox.get_boundary_points().second[0];
+          B[0] = bbox.get_boundary_points().second[0];
           if (dim == 3)
             C[dim - 1] = bbox.get_boundary_points().second[dim - 1];
           // Components to fix at each: A all; B all but x; C the y component.
@@ -424,7 +441,8 @@ namespace fdas
             pins.emplace_back(C, std::vector<unsigned int>{1});
           for (const auto &pin : pins)
             {
-              // Nearest vertex over all ranks; the ranks that see it constrain it.
+              // Nearest vertex over all ranks; the ranks that see it constrain
+              // it.
               double best = std::numeric_limits<double>::max();
               for (const auto &cell : dof_handler.active_cell_iterators())
                 if (!cell->is_artificial())
@@ -475,7 +493,8 @@ namespace fdas
                 {
                   const unsigned int ci = fe.system_to_component_index(i).first;
                   const double       Ni = fe_values.shape_value(i, q);
-                  cell_force(i) += density_ratio * gravity[ci] * Ni * fe_values.JxW(q);
+                  cell_force(i) +=
+                    density_ratio * gravity[ci] * Ni * fe_values.JxW(q);
                   for (unsigned int j = 0; j < dofs_per_cell; ++j)
                     if (fe.system_to_component_index(j).first == ci)
                       cell_mass(i, j) += density_ratio * Ni *
@@ -514,8 +533,11 @@ namespace fdas
         }
       const QGauss<dim> quadrature(2);
       const QGauss<dim> center(1);
-      FEValues<dim>     fe_values(mapping, fe, quadrature, update_quadrature_points);
-      FEValues<dim>     fe_center(mapping, fe, center, update_quadrature_points);
+      FEValues<dim>     fe_values(mapping,
+                              fe,
+                              quadrature,
+                              update_quadrature_points);
+      FEValues<dim> fe_center(mapping, fe, center, update_quadrature_points);
       const unsigned int n_q = quadrature.size();
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -526,7 +548,8 @@ namespace fdas
             for (unsigned int q = 0; q < n_q; ++q)
               fa_gauss[index * n_q + q] =
                 active_strain.value(fe_values.quadrature_point(q), t);
-            fa_center[index] = active_strain.value(fe_center.quadrature_point(0), t);
+            fa_center[index] =
+              active_strain.value(fe_center.quadrature_point(0), t);
           }
     }
 
@@ -536,7 +559,7 @@ namespace fdas
                              const bool                           want_tangent,
                              TrilinosWrappers::MPI::Vector       &residual)
     {
-      Timer timer;
+      Timer                         timer;
       TrilinosWrappers::MPI::Vector u_ghosted(locally_owned,
                                               locally_relevant,
                                               mpi_communicator);
@@ -547,8 +570,14 @@ namespace fdas
 
       const QGauss<dim>  quadrature(2);
       const QGauss<dim>  center(1);
-      FEValues<dim>      fe_values(mapping, fe, quadrature, update_gradients | update_JxW_values);
-      FEValues<dim>      fe_center(mapping, fe, center, update_gradients | update_JxW_values);
+      FEValues<dim>      fe_values(mapping,
+                              fe,
+                              quadrature,
+                              update_gradients | update_JxW_values);
+      FEValues<dim>      fe_center(mapping,
+                              fe,
+                              center,
+                              update_gradients | update_JxW_values);
       const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
       const unsigned int n_q           = quadrature.size();
       FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell);
@@ -557,18 +586,18 @@ namespace fdas
       std::vector<unsigned int>            component(dofs_per_cell);
       for (unsigned int i = 0; i < dofs_per_cell; ++i)
         component[i] = fe.system_to_component_index(i).first;
-      std::vector<Tensor<1, dim>> grad(dofs_per_cell);
+      std::vector<Tensor<1, dim>>  grad(dofs_per_cell);
       MaterialModel::Response<dim> response;
       bool                         valid  = true;
       double                       energy = 0;
 
       // One quadrature pass: the distortional part at the Gauss points, the
       // volumetric part at the cell centre.
-      auto integrate = [&](FEValues<dim> &fev,
-                           const unsigned int q,
+      auto integrate = [&](FEValues<dim>                           &fev,
+                           const unsigned int                       q,
                            const Actuation::ActiveStrainValue<dim> &fa,
-                           const MaterialModel::EnergyPart part,
-                           const types::material_id id) {
+                           const MaterialModel::EnergyPart          part,
+                           const types::material_id                 id) {
         for (unsigned int i = 0; i < dofs_per_cell; ++i)
           grad[i] = fev.shape_grad(i, q);
         Tensor<2, dim> F = unit_symmetric_tensor<dim>();
@@ -580,7 +609,8 @@ namespace fdas
             valid = false;
             return;
           }
-        material->evaluate(F, fa.Fa_inverse, fa.det_Fa, id, part, want_tangent, response);
+        material->evaluate(
+          F, fa.Fa_inverse, fa.det_Fa, id, part, want_tangent, response);
         const double JxW = fev.JxW(q);
         energy += response.energy * JxW;
         for (unsigned int i = 0; i < dofs_per_cell; ++i)
@@ -593,7 +623,8 @@ namespace fdas
               for (unsigned int a = 0; a < dim; ++a)
                 for (unsigned int b = 0; b < dim; ++b)
                   for (unsigned int l = 0; l < dim; ++l)
-                    AgradNj[a][b] += response.A[a][b][component[j]][l] * grad[j][l];
+                    AgradNj[a][b] +=
+                      response.A[a][b][component[j]][l] * grad[j][l];
               for (unsigned int i = 0; i < dofs_per_cell; ++i)
                 cell_matrix(i, j) += (AgradNj[component[i]] * grad[i]) * JxW;
             }
@@ -603,8 +634,8 @@ namespace fdas
         if (cell->is_locally_owned())
           {
             cell->get_dof_values(u_ghosted, local_u);
-            cell_matrix   = 0;
-            cell_residual = 0;
+            cell_matrix              = 0;
+            cell_residual            = 0;
             const unsigned int index = cell->active_cell_index();
             fe_values.reinit(cell);
             for (unsigned int q = 0; q < n_q; ++q)
@@ -624,7 +655,9 @@ namespace fdas
               constraints.distribute_local_to_global(
                 cell_matrix, cell_residual, dofs, tangent, residual);
             else
-              constraints.distribute_local_to_global(cell_residual, dofs, residual);
+              constraints.distribute_local_to_global(cell_residual,
+                                                     dofs,
+                                                     residual);
           }
       residual.compress(VectorOperation::add);
       if (want_tangent)
@@ -636,14 +669,16 @@ namespace fdas
       // below round-off of the largest of them.
       residual_scale = std::max(residual.l2_norm(), body_force.l2_norm());
       residual.add(-1., body_force);
-      energy = Utilities::MPI::sum(energy, mpi_communicator) - (body_force * u_owned);
+      energy =
+        Utilities::MPI::sum(energy, mpi_communicator) - (body_force * u_owned);
       if (inertia_coefficient != 0)
         {
           TrilinosWrappers::MPI::Vector tmp(u_owned), prod(u_owned);
           tmp -= u_predicted;
           mass.vmult(prod, tmp);
           residual.add(inertia_coefficient, prod);
-          residual_scale = std::max(residual_scale, inertia_coefficient * prod.l2_norm());
+          residual_scale =
+            std::max(residual_scale, inertia_coefficient * prod.l2_norm());
           energy += 0.5 * inertia_coefficient * (tmp * prod);
           if (want_tangent)
             tangent.add(inertia_coefficient, mass);
@@ -685,7 +720,9 @@ namespace fdas
         {
           SolverControl                  control(1, 0);
           TrilinosWrappers::SolverDirect solver(
-            control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Mumps"));
+            control,
+            TrilinosWrappers::SolverDirect::AdditionalData(false,
+                                                           "Amesos_Mumps"));
           solver.solve(tangent, du, rhs);
         }
       else
@@ -734,7 +771,8 @@ namespace fdas
       };
 
       TrilinosWrappers::MPI::Vector trial(locally_owned, mpi_communicator);
-      TrilinosWrappers::MPI::Vector trial_residual(locally_owned, mpi_communicator);
+      TrilinosWrappers::MPI::Vector trial_residual(locally_owned,
+                                                   mpi_communicator);
       double                        first_norm = -1;
       // Positions converged to round-off also end the iteration: a residual
       // of stiff bodies cannot fall below ~1e-16 of its stress scale.
@@ -751,7 +789,8 @@ namespace fdas
           if (first_norm < 0)
             first_norm = norm;
           if (norm <= newton_abs_tol || norm <= newton_rel_tol * first_norm ||
-              norm <= 1e-13 * residual_scale || last_update <= position_tolerance)
+              norm <= 1e-13 * residual_scale ||
+              last_update <= position_tolerance)
             break;
           if (newton_iterations >= newton_max_iterations)
             fail("Newton did not converge in " +
@@ -769,8 +808,9 @@ namespace fdas
           // is taken at once. Requiring the residual norm to decrease would
           // stall bending problems, whose first Newton step raises it.
           const double potential0 = potential;
-          const double slope      = -(residual_vector * newton_update); // dPi/dalpha < 0
-          double       alpha      = 1;
+          const double slope =
+            -(residual_vector * newton_update); // dPi/dalpha < 0
+          double alpha = 1;
           for (unsigned int ls = 0;; ++ls)
             {
               trial = u;
@@ -782,17 +822,22 @@ namespace fdas
                 }
               const bool   ok = assemble(trial, false, trial_residual);
               const double trial_norm =
-                ok ? residual_norm(trial_residual) : std::numeric_limits<double>::infinity();
-              const double tolerance = 1e-12 * (std::abs(potential0) + std::abs(slope));
-              if (ok && (trial_norm < norm ||
-                         potential <= potential0 + 1e-4 * alpha * slope + tolerance))
+                ok ? residual_norm(trial_residual) :
+                     std::numeric_limits<double>::infinity();
+              const double tolerance =
+                1e-12 * (std::abs(potential0) + std::abs(slope));
+              if (ok &&
+                  (trial_norm < norm ||
+                   potential <= potential0 + 1e-4 * alpha * slope + tolerance))
                 {
                   u = trial;
                   break;
                 }
               if (ls == 12)
-                fail("the line search found no decrease of the potential energy "
-                     "(residual " + sci(norm) + ")");
+                fail(
+                  "the line search found no decrease of the potential energy "
+                  "(residual " +
+                  sci(norm) + ")");
               alpha *= 0.5;
             }
           last_update = alpha * newton_update.linfty_norm();
@@ -801,7 +846,9 @@ namespace fdas
 
     template <int dim>
     void
-    SolidBody<dim>::advance(const unsigned int step, const double t_new, const double dt)
+    SolidBody<dim>::advance(const unsigned int step,
+                            const double       t_new,
+                            const double       dt)
     {
       substeps_last_step = 0;
       outer_t0           = t_new - dt;
@@ -838,8 +885,8 @@ namespace fdas
                                    t_new,
                                    std::string("even after ") +
                                      std::to_string(max_step_halvings) +
-                                     " halvings of the time step (to " + sci(dt) +
-                                     "): " + e.description());
+                                     " halvings of the time step (to " +
+                                     sci(dt) + "): " + e.description());
             }
           if (!blend_actuation)
             {
@@ -866,7 +913,9 @@ namespace fdas
 
     template <int dim>
     void
-    SolidBody<dim>::advance_single(const unsigned int step, const double t_new, const double dt)
+    SolidBody<dim>::advance_single(const unsigned int step,
+                                   const double       t_new,
+                                   const double       dt)
     {
       current_dt = dt;
       update_active_strain(t_new);
@@ -877,8 +926,9 @@ namespace fdas
             u_predicted         = u_old;
             break;
           case TimeIntegrator::implicit:
-            // u_pred = u^n + dt v^n, v^n = (u^n - u^(n-1))/dt_(n-1): the paper's
-            // 2 u^n - u^(n-1) for a constant step, and valid for half steps.
+            // u_pred = u^n + dt v^n, v^n = (u^n - u^(n-1))/dt_(n-1): the
+            // paper's 2 u^n - u^(n-1) for a constant step, and valid for half
+            // steps.
             inertia_coefficient = 1. / (dt * dt);
             u_predicted         = u_old;
             u_predicted.add(dt, velocity);
@@ -929,8 +979,7 @@ namespace fdas
             velocity -= u_old;
             velocity /= dt;
             break;
-          case TimeIntegrator::newmark:
-            {
+            case TimeIntegrator::newmark: {
               TrilinosWrappers::MPI::Vector a_new(u);
               a_new -= u_predicted;
               a_new *= 4. / (dt * dt);
@@ -946,29 +995,34 @@ namespace fdas
 
     template <int dim>
     Diagnostics
-    SolidBody<dim>::compute_diagnostics(const double t, const bool with_stress) const
+    SolidBody<dim>::compute_diagnostics(const double t,
+                                        const bool   with_stress) const
     {
       (void)t;
-      TrilinosWrappers::MPI::Vector u_g(locally_owned, locally_relevant, mpi_communicator);
-      TrilinosWrappers::MPI::Vector v_g(locally_owned, locally_relevant, mpi_communicator);
+      TrilinosWrappers::MPI::Vector u_g(locally_owned,
+                                        locally_relevant,
+                                        mpi_communicator);
+      TrilinosWrappers::MPI::Vector v_g(locally_owned,
+                                        locally_relevant,
+                                        mpi_communicator);
       u_g = u;
       v_g = velocity;
-      const QGauss<dim> quadrature(2);
-      FEValues<dim>     fe_values(mapping,
+      const QGauss<dim>                quadrature(2);
+      FEValues<dim>                    fe_values(mapping,
                               fe,
                               quadrature,
-                              update_values | update_gradients | update_JxW_values |
-                                update_quadrature_points);
+                              update_values | update_gradients |
+                                update_JxW_values | update_quadrature_points);
       const FEValuesExtractors::Vector disp(0);
       std::vector<Tensor<2, dim>>      grads(quadrature.size());
-      std::vector<Tensor<1, dim>>      uq(quadrature.size()), vq(quadrature.size());
-      const unsigned int               n_q = quadrature.size();
-      Diagnostics                      d;
-      std::vector<double>              com(dim, 0.), vcom(dim, 0.);
-      double                           min_J = std::numeric_limits<double>::max();
-      MaterialModel::Response<dim>     r_dist, r_vol;
-      std::vector<double>              stress_integral(dim * dim, 0.);
-      double                           current_volume = 0;
+      std::vector<Tensor<1, dim>>  uq(quadrature.size()), vq(quadrature.size());
+      const unsigned int           n_q = quadrature.size();
+      Diagnostics                  d;
+      std::vector<double>          com(dim, 0.), vcom(dim, 0.);
+      double                       min_J = std::numeric_limits<double>::max();
+      MaterialModel::Response<dim> r_dist, r_vol;
+      std::vector<double>          stress_integral(dim * dim, 0.);
+      double                       current_volume = 0;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -977,26 +1031,38 @@ namespace fdas
             fe_values[disp].get_function_values(u_g, uq);
             fe_values[disp].get_function_values(v_g, vq);
             const unsigned int index = cell->active_cell_index();
-            const double       G     = material->shear_modulus(cell->material_id());
+            const double       G = material->shear_modulus(cell->material_id());
             for (unsigned int q = 0; q < n_q; ++q)
               {
-                const Tensor<2, dim> F  = unit_symmetric_tensor<dim>() + grads[q];
-                const auto          &fa = fa_gauss[index * n_q + q];
-                const Tensor<2, dim> Fe = F * fa.Fa_inverse;
+                const Tensor<2, dim> F =
+                  unit_symmetric_tensor<dim>() + grads[q];
+                const auto          &fa  = fa_gauss[index * n_q + q];
+                const Tensor<2, dim> Fe  = F * fa.Fa_inverse;
                 const double         JxW = fe_values.JxW(q);
-                min_J = std::min(min_J, determinant(F));
-                d.max_elastic_strain =
-                  std::max(d.max_elastic_strain,
-                           (transpose(Fe) * Fe - unit_symmetric_tensor<dim>()).norm());
+                min_J                    = std::min(min_J, determinant(F));
+                d.max_elastic_strain     = std::max(
+                  d.max_elastic_strain,
+                  (transpose(Fe) * Fe - unit_symmetric_tensor<dim>()).norm());
                 if (with_stress && determinant(F) > 0)
                   {
-                    material->evaluate(F, fa.Fa_inverse, fa.det_Fa, cell->material_id(),
-                                       MaterialModel::EnergyPart::distortional, false, r_dist);
-                    material->evaluate(F, fa.Fa_inverse, fa.det_Fa, cell->material_id(),
-                                       MaterialModel::EnergyPart::volumetric, false, r_vol);
+                    material->evaluate(F,
+                                       fa.Fa_inverse,
+                                       fa.det_Fa,
+                                       cell->material_id(),
+                                       MaterialModel::EnergyPart::distortional,
+                                       false,
+                                       r_dist);
+                    material->evaluate(F,
+                                       fa.Fa_inverse,
+                                       fa.det_Fa,
+                                       cell->material_id(),
+                                       MaterialModel::EnergyPart::volumetric,
+                                       false,
+                                       r_vol);
                     const Tensor<2, dim> P = r_dist.P + r_vol.P;
-                    d.max_stress = std::max(d.max_stress, P.norm());
-                    // Volume average over the current configuration: sigma J = P F^T.
+                    d.max_stress           = std::max(d.max_stress, P.norm());
+                    // Volume average over the current configuration: sigma J =
+                    // P F^T.
                     const Tensor<2, dim> tau = P * transpose(F);
                     for (unsigned int i = 0; i < dim; ++i)
                       for (unsigned int j = 0; j < dim; ++j)
@@ -1012,7 +1078,8 @@ namespace fdas
                   d.elastic_energy = std::numeric_limits<double>::quiet_NaN();
                 d.volume += JxW;
                 d.mass += density_ratio * JxW;
-                d.kinetic_energy += 0.5 * density_ratio * vq[q].norm_square() * JxW;
+                d.kinetic_energy +=
+                  0.5 * density_ratio * vq[q].norm_square() * JxW;
                 const Point<dim> x = fe_values.quadrature_point(q) + uq[q];
                 for (unsigned int c = 0; c < dim; ++c)
                   {
@@ -1021,18 +1088,24 @@ namespace fdas
                   }
               }
           }
-      d.strain_energy  = Utilities::MPI::sum(d.strain_energy, mpi_communicator);
-      d.elastic_energy = Utilities::MPI::sum(d.elastic_energy, mpi_communicator);
-      d.kinetic_energy = Utilities::MPI::sum(d.kinetic_energy, mpi_communicator);
-      d.volume         = Utilities::MPI::sum(d.volume, mpi_communicator);
-      d.mass           = Utilities::MPI::sum(d.mass, mpi_communicator);
-      d.min_J          = Utilities::MPI::min(min_J, mpi_communicator);
-      d.max_elastic_strain = Utilities::MPI::max(d.max_elastic_strain, mpi_communicator);
-      d.max_stress         = Utilities::MPI::max(d.max_stress, mpi_communicator);
+      d.strain_energy = Utilities::MPI::sum(d.strain_energy, mpi_communicator);
+      d.elastic_energy =
+        Utilities::MPI::sum(d.elastic_energy, mpi_communicator);
+      d.kinetic_energy =
+        Utilities::MPI::sum(d.kinetic_energy, mpi_communicator);
+      d.volume = Utilities::MPI::sum(d.volume, mpi_communicator);
+      d.mass   = Utilities::MPI::sum(d.mass, mpi_communicator);
+      d.min_J  = Utilities::MPI::min(min_J, mpi_communicator);
+      d.max_elastic_strain =
+        Utilities::MPI::max(d.max_elastic_strain, mpi_communicator);
+      d.max_stress = Utilities::MPI::max(d.max_stress, mpi_communicator);
       if (with_stress)
         {
-          Utilities::MPI::sum(stress_integral, mpi_communicator, stress_integral);
-          current_volume = Utilities::MPI::sum(current_volume, mpi_communicator);
+          Utilities::MPI::sum(stress_integral,
+                              mpi_communicator,
+                              stress_integral);
+          current_volume =
+            Utilities::MPI::sum(current_volume, mpi_communicator);
           for (auto &v : stress_integral)
             v /= current_volume;
           d.mean_stress = stress_integral;
@@ -1052,7 +1125,9 @@ namespace fdas
     std::vector<double>
     SolidBody<dim>::point_displacement(const Point<dim> &X) const
     {
-      TrilinosWrappers::MPI::Vector u_g(locally_owned, locally_relevant, mpi_communicator);
+      TrilinosWrappers::MPI::Vector u_g(locally_owned,
+                                        locally_relevant,
+                                        mpi_communicator);
       u_g = u;
       std::vector<double> value(dim + 1, 0.);
       // The reference point does not move: locate it once.
@@ -1065,12 +1140,18 @@ namespace fdas
       auto it = point_cache.find(key);
       if (it == point_cache.end())
         {
-          std::pair<typename DoFHandler<dim>::active_cell_iterator, Point<dim>> found;
+          std::pair<typename DoFHandler<dim>::active_cell_iterator, Point<dim>>
+            found;
           try
             {
-              const auto f = GridTools::find_active_cell_around_point(mapping, dof_handler, X);
-              if (f.first.state() == IteratorState::valid && f.first->is_locally_owned())
-                found = {f.first, GeometryInfo<dim>::project_to_unit_cell(f.second)};
+              const auto f =
+                GridTools::find_active_cell_around_point(mapping,
+                                                         dof_handler,
+                                                         X);
+              if (f.first.state() == IteratorState::valid &&
+                  f.first->is_locally_owned())
+                found = {f.first,
+                         GeometryInfo<dim>::project_to_unit_cell(f.second)};
             }
           catch (...)
             {
@@ -1092,7 +1173,8 @@ namespace fdas
       Utilities::MPI::sum(value, mpi_communicator, value);
       if (value[dim] < 0.5)
         throw InputError("Postprocess/point values/Points",
-                         "the point (" + short_string(X[0]) + ", " + short_string(X[1]) +
+                         "the point (" + short_string(X[0]) + ", " +
+                           short_string(X[1]) +
                            (dim == 3 ? ", " + short_string(X[2]) : "") +
                            ") is not inside the solid's reference mesh");
       // A point on a face shared by cells of two ranks is counted twice.
@@ -1108,7 +1190,9 @@ namespace fdas
                                  const unsigned int output_index,
                                  const double       time) const
     {
-      TrilinosWrappers::MPI::Vector u_g(locally_owned, locally_relevant, mpi_communicator);
+      TrilinosWrappers::MPI::Vector u_g(locally_owned,
+                                        locally_relevant,
+                                        mpi_communicator);
       u_g = u;
       Vector<float> energy_density(triangulation.n_active_cells()),
         stretch(triangulation.n_active_cells()),
@@ -1129,15 +1213,25 @@ namespace fdas
             const auto          &fa = fa_center[i];
             const Tensor<2, dim> F  = unit_symmetric_tensor<dim>() + grads[0];
             const Tensor<2, dim> Fe = F * fa.Fa_inverse;
-            const double G = material->shear_modulus(cell->material_id());
+            const double G    = material->shear_modulus(cell->material_id());
             energy_density[i] = 0.5 * G * (scalar_product(Fe, Fe) - dim);
             stretch[i]        = fa.stretch;
             if (determinant(F) > 0)
               {
-                material->evaluate(F, fa.Fa_inverse, fa.det_Fa, cell->material_id(),
-                                   MaterialModel::EnergyPart::distortional, false, r_dist);
-                material->evaluate(F, fa.Fa_inverse, fa.det_Fa, cell->material_id(),
-                                   MaterialModel::EnergyPart::volumetric, false, r_vol);
+                material->evaluate(F,
+                                   fa.Fa_inverse,
+                                   fa.det_Fa,
+                                   cell->material_id(),
+                                   MaterialModel::EnergyPart::distortional,
+                                   false,
+                                   r_dist);
+                material->evaluate(F,
+                                   fa.Fa_inverse,
+                                   fa.det_Fa,
+                                   cell->material_id(),
+                                   MaterialModel::EnergyPart::volumetric,
+                                   false,
+                                   r_vol);
                 // First invariant of the Cauchy stress, sigma = P F^T / J.
                 stress_invariant[i] =
                   trace((r_dist.P + r_vol.P) * transpose(F)) / determinant(F);
@@ -1149,7 +1243,8 @@ namespace fdas
       DataOut<dim> data_out;
       data_out.attach_dof_handler(dof_handler);
       std::vector<DataComponentInterpretation::DataComponentInterpretation>
-        interpretation(dim, DataComponentInterpretation::component_is_part_of_vector);
+        interpretation(
+          dim, DataComponentInterpretation::component_is_part_of_vector);
       data_out.add_data_vector(u_g,
                                std::vector<std::string>(dim, "displacement"),
                                DataOut<dim>::type_dof_data,
@@ -1160,7 +1255,9 @@ namespace fdas
       data_out.add_data_vector(material_ids, "material_id");
       data_out.add_data_vector(subdomain, "subdomain");
       // Written in the current configuration: open directly in ParaView.
-      MappingQEulerian<dim, TrilinosWrappers::MPI::Vector> deformed(1, dof_handler, u_g);
+      MappingQEulerian<dim, TrilinosWrappers::MPI::Vector> deformed(1,
+                                                                    dof_handler,
+                                                                    u_g);
       data_out.build_patches(deformed, 1);
       DataOutBase::VtkFlags flags;
       flags.time = time;

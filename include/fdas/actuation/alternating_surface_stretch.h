@@ -16,9 +16,9 @@ namespace fdas
      * With "Surfaces = alternating" the top contracts in the first half
      * [0, T/2) and the bottom in the second half [T/2, T) of each period
      * (time measured from the switch-on time). g = 1 (constant) or
-     * g = |sin(2 pi t / T)| (sinusoidal): Eq. 19 as printed, alpha sin(2 pi t/T),
-     * would turn into an expansion in the second half period, while Fig. 3b
-     * has each surface contract in its own half period, so the contraction
+     * g = |sin(2 pi t / T)| (sinusoidal): Eq. 19 as printed, alpha sin(2 pi
+     * t/T), would turn into an expansion in the second half period, while Fig.
+     * 3b has each surface contract in its own half period, so the contraction
      * reading |sin| is used.
      * With a single surface (top or bottom) the timing is a parameter:
      * "always" (constant contraction, or alpha |sin|, every half period: the
@@ -51,15 +51,15 @@ namespace fdas
         top,
         bottom
       };
-      bool         sinusoidal      = false;
-      double       alpha           = 0.15;
-      double       period          = 2;
-      double       head_fraction   = 0.1;
-      double       active_length   = 0.4;
-      double       decay_length    = -1;
-      Surfaces     surfaces        = Surfaces::alternating;
-      bool         first_half_only = false;
-      double       switch_on_time  = 0;
+      bool     sinusoidal      = false;
+      double   alpha           = 0.15;
+      double   period          = 2;
+      double   head_fraction   = 0.1;
+      double   active_length   = 0.4;
+      double   decay_length    = -1;
+      Surfaces surfaces        = Surfaces::alternating;
+      bool     first_half_only = false;
+      double   switch_on_time  = 0;
     };
   } // namespace Actuation
 } // namespace fdas

@@ -26,9 +26,10 @@ namespace fdas
       virtual void
       parse_parameters(dealii::ParameterHandler &prm) = 0;
 
-      /// Unit contraction direction at @p X; @p body gives the body frame there.
+      /// Unit contraction direction at @p X; @p body gives the body frame
+      /// there.
       virtual dealii::Tensor<1, dim>
-      direction(const dealii::Point<dim>                 &X,
+      direction(const dealii::Point<dim>             &X,
                 const Geometry::BodyCoordinates<dim> &body) const = 0;
     };
   } // namespace Actuation

@@ -24,7 +24,8 @@ namespace fdas
       static void
       declare_parameters(dealii::ParameterHandler &prm);
 
-      /// Parses the expressions; a syntax error or wrong count is an InputError.
+      /// Parses the expressions; a syntax error or wrong count is an
+      /// InputError.
       void
       parse_parameters(dealii::ParameterHandler &prm) override;
 

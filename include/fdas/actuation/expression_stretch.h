@@ -15,7 +15,8 @@ namespace fdas
     /**
      * lambda_a given by an expression in the reference coordinates x, y (, z)
      * and the time t, with optional named constants. A value <= 0 at a point
-     * is an error at evaluation time (std::runtime_error naming point and time).
+     * is an error at evaluation time (std::runtime_error naming point and
+     * time).
      */
     template <int dim>
     class ExpressionStretch : public StretchField<dim>

@@ -22,7 +22,8 @@ namespace fdas
                              const std::string &parameter_path)
     {
       std::map<std::string, double> constants = {{"pi", M_PI}, {"Pi", M_PI}};
-      for (const std::string &entry : dealii::Utilities::split_string_list(text, ','))
+      for (const std::string &entry :
+           dealii::Utilities::split_string_list(text, ','))
         {
           const auto parts = dealii::Utilities::split_string_list(entry, '=');
           double     value = 0;

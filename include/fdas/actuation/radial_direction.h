@@ -22,11 +22,13 @@ namespace fdas
     class RadialDirection : public DirectionField<dim>
     {
     public:
-      /// Declares "Axis point", "Axis direction" (3D only), "Project onto body surface".
+      /// Declares "Axis point", "Axis direction" (3D only), "Project onto body
+      /// surface".
       static void
       declare_parameters(dealii::ParameterHandler &prm);
 
-      /// Reads the axis; a zero axis direction or a wrong count is an InputError.
+      /// Reads the axis; a zero axis direction or a wrong count is an
+      /// InputError.
       void
       parse_parameters(dealii::ParameterHandler &prm) override;
 
@@ -39,7 +41,8 @@ namespace fdas
       dealii::Tensor<1, dim>
       perpendicular_offset(const dealii::Point<dim> &X) const;
 
-      /// True if @p X is on the axis (up to round-off), where directions are undefined.
+      /// True if @p X is on the axis (up to round-off), where directions are
+      /// undefined.
       bool
       on_axis(const dealii::Point<dim> &X) const;
 
@@ -61,7 +64,8 @@ namespace fdas
         return axis_direction;
       }
 
-      /// Which subsection path the InputErrors name (set by AzimuthalDirection).
+      /// Which subsection path the InputErrors name (set by
+      /// AzimuthalDirection).
       std::string path = "Solid/Actuation/Direction fields/radial/";
 
     private:

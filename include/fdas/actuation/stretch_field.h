@@ -28,9 +28,9 @@ namespace fdas
 
       /// lambda_a at reference point @p X and time @p t.
       virtual double
-      stretch(const dealii::Point<dim>                 &X,
+      stretch(const dealii::Point<dim>             &X,
               const Geometry::BodyCoordinates<dim> &body,
-              const double                              t) const = 0;
+              const double                          t) const = 0;
     };
   } // namespace Actuation
 } // namespace fdas

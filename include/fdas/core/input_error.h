@@ -24,7 +24,8 @@ namespace fdas
   class InputError : public std::runtime_error
   {
   public:
-    /// @p parameter is the full path of the offending parameter, e.g. "Solid/Geometry".
+    /// @p parameter is the full path of the offending parameter, e.g.
+    /// "Solid/Geometry".
     InputError(const std::string &parameter, const std::string &message)
       : std::runtime_error("Input error in parameter '" + parameter +
                            "': " + message)

@@ -26,7 +26,7 @@ namespace fdas
                   const std::string              &parameter_path,
                   const unsigned int              n_values)
   {
-    const std::string text = prm.get(name);
+    const std::string   text = prm.get(name);
     std::vector<double> values;
     try
       {
@@ -43,9 +43,10 @@ namespace fdas
       throw InputError(parameter_path,
                        "expected " + std::to_string(n_values) +
                          " comma-separated values (one per space dimension), "
-                         "got " + std::to_string(values.size()) + " in '" +
-                         text + "'; give exactly " +
-                         std::to_string(n_values) + " numbers.");
+                         "got " +
+                         std::to_string(values.size()) + " in '" + text +
+                         "'; give exactly " + std::to_string(n_values) +
+                         " numbers.");
     return values;
   }
 

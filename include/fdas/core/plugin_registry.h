@@ -23,17 +23,18 @@ namespace fdas
   class PluginRegistry
   {
   public:
-    /// Declares the plugin's own parameters (inside the subsection it is given).
+    /// Declares the plugin's own parameters (inside the subsection it is
+    /// given).
     using DeclareFunction = std::function<void(dealii::ParameterHandler &)>;
     /// Creates a default-constructed plugin; parse_parameters() is called next.
     using Factory = std::function<std::unique_ptr<Base>()>;
 
     /// Registers a plugin; called at static initialization by the macros below.
     static bool
-    register_plugin(const std::string &name,
-                    const std::string &description,
+    register_plugin(const std::string     &name,
+                    const std::string     &description,
                     const DeclareFunction &declare,
-                    const Factory &factory)
+                    const Factory         &factory)
     {
       entries()[name] = Entry{description, declare, factory};
       return true;
@@ -123,25 +124,25 @@ namespace fdas
  * dim-templated interface @p interface) for dim = 2 and 3 under @p name.
  * The class provides `static void declare_parameters(ParameterHandler &)`.
  */
-#define FDAS_REGISTER_PLUGIN(interface, classname, name, description)      \
-  namespace                                                                \
-  {                                                                        \
-    const bool FDAS_PLUGIN_CONCAT(fdas_registered_2d_, __LINE__) =         \
-      ::fdas::PluginRegistry<interface<2>>::register_plugin(               \
-        name,                                                              \
-        description,                                                       \
-        &classname<2>::declare_parameters,                                 \
-        []() -> std::unique_ptr<interface<2>> {                            \
-          return std::make_unique<classname<2>>();                         \
-        });                                                                \
-    const bool FDAS_PLUGIN_CONCAT(fdas_registered_3d_, __LINE__) =         \
-      ::fdas::PluginRegistry<interface<3>>::register_plugin(               \
-        name,                                                              \
-        description,                                                       \
-        &classname<3>::declare_parameters,                                 \
-        []() -> std::unique_ptr<interface<3>> {                            \
-          return std::make_unique<classname<3>>();                         \
-        });                                                                \
+#define FDAS_REGISTER_PLUGIN(interface, classname, name, description) \
+  namespace                                                           \
+  {                                                                   \
+    const bool FDAS_PLUGIN_CONCAT(fdas_registered_2d_, __LINE__) =    \
+      ::fdas::PluginRegistry<interface<2>>::register_plugin(          \
+        name,                                                         \
+        description,                                                  \
+        &classname<2>::declare_parameters,                            \
+        []() -> std::unique_ptr<interface<2>> {                       \
+          return std::make_unique<classname<2>>();                    \
+        });                                                           \
+    const bool FDAS_PLUGIN_CONCAT(fdas_registered_3d_, __LINE__) =    \
+      ::fdas::PluginRegistry<interface<3>>::register_plugin(          \
+        name,                                                         \
+        description,                                                  \
+        &classname<3>::declare_parameters,                            \
+        []() -> std::unique_ptr<interface<3>> {                       \
+          return std::make_unique<classname<3>>();                    \
+        });                                                           \
   }
 
 #endif

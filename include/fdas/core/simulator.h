@@ -130,19 +130,19 @@ namespace fdas
     unsigned int               statistics_interval = 1, terminal_interval = 1;
     bool                       quiet = false;
     dealii::Tensor<1, dim>     gravity;
-    std::unique_ptr<Solid::SolidBody<dim>>                       solid_body;
-    std::unique_ptr<Fluid::NavierStokesSolver<dim>>              fluid_solver;
-    std::vector<std::unique_ptr<Coupling::RigidBody<dim>>>       bodies;
-    std::string                                                  kernel_name;
-    std::string                                                  initial_velocity, initial_pressure;
-    double                                                       wall_time_total = 0;
-    std::vector<std::string>                                     postprocessor_names;
-    std::vector<std::unique_ptr<Postprocess::Interface<dim>>>    postprocessors;
-    Postprocess::Statistics                                      statistics;
-    double                                                       current_time = 0;
-    unsigned int                                                 current_step = 0;
-    bool                                                         last_step    = false;
-    dealii::TimerOutput                                          timer;
+    std::unique_ptr<Solid::SolidBody<dim>>                 solid_body;
+    std::unique_ptr<Fluid::NavierStokesSolver<dim>>        fluid_solver;
+    std::vector<std::unique_ptr<Coupling::RigidBody<dim>>> bodies;
+    std::string                                            kernel_name;
+    std::string              initial_velocity, initial_pressure;
+    double                   wall_time_total = 0;
+    std::vector<std::string> postprocessor_names;
+    std::vector<std::unique_ptr<Postprocess::Interface<dim>>> postprocessors;
+    Postprocess::Statistics                                   statistics;
+    double                                                    current_time = 0;
+    unsigned int                                              current_step = 0;
+    bool                                                      last_step = false;
+    dealii::TimerOutput                                       timer;
   };
 } // namespace fdas
 

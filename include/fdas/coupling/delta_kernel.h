@@ -12,7 +12,8 @@ namespace fdas
     /**
      * A 1D regularized delta function phi(r), r in grid spacings; the
      * d-dimensional kernel is delta_h(x) = h^-d prod_i phi(x_i / h).
-     * Every kernel satisfies sum_j phi(r - j) = 1 and sum_j (r - j) phi(r - j) = 0.
+     * Every kernel satisfies sum_j phi(r - j) = 1 and sum_j (r - j) phi(r - j)
+     * = 0.
      */
     template <int dim>
     class DeltaKernel
@@ -38,6 +39,9 @@ namespace fdas
 
 /// Registers a delta kernel class template for dim = 2 and 3.
 #define FDAS_REGISTER_DELTA_KERNEL(classname, name, description) \
-  FDAS_REGISTER_PLUGIN(::fdas::Coupling::DeltaKernel, classname, name, description)
+  FDAS_REGISTER_PLUGIN(::fdas::Coupling::DeltaKernel,            \
+                       classname,                                \
+                       name,                                     \
+                       description)
 
 #endif

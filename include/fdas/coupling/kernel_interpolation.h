@@ -1,8 +1,8 @@
 #ifndef fdas_coupling_kernel_interpolation_h
 #define fdas_coupling_kernel_interpolation_h
 
-#include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 
 #include <fdas/coupling/delta_kernel.h>
@@ -30,17 +30,21 @@ namespace fdas
     class KernelInterpolation
     {
     public:
-      /// Declares "Delta kernel" (names from the registry) and each kernel's subsection.
+      /// Declares "Delta kernel" (names from the registry) and each kernel's
+      /// subsection.
       static void
       declare_parameters(dealii::ParameterHandler &prm);
 
-      /// Reads "Delta kernel" in the current subsection; @p path names it in errors.
+      /// Reads "Delta kernel" in the current subsection; @p path names it in
+      /// errors.
       void
-      parse_parameters(dealii::ParameterHandler &prm, const std::string &path = "Coupling/Delta kernel");
+      parse_parameters(dealii::ParameterHandler &prm,
+                       const std::string &path = "Coupling/Delta kernel");
 
       /// Selects the kernel by its registered name (InputError if unknown).
       void
-      select_kernel(const std::string &name, const std::string &path = "Coupling/Delta kernel");
+      select_kernel(const std::string &name,
+                    const std::string &path = "Coupling/Delta kernel");
 
       /// The kernel in use.
       const DeltaKernel<dim> &
@@ -60,9 +64,11 @@ namespace fdas
              const std::vector<dealii::Point<dim>> &markers,
              const MPI_Comm                         comm = MPI_COMM_SELF);
 
-      /// values[m] = interpolated @p field at marker m (collective over the reinit() communicator).
+      /// values[m] = interpolated @p field at marker m (collective over the
+      /// reinit() communicator).
       void
-      interpolate(const std::vector<double> &field, std::vector<double> &values) const;
+      interpolate(const std::vector<double> &field,
+                  std::vector<double>       &values) const;
 
       /// field += spread of values[m] * JxW[m] (a force density on the grid).
       void
@@ -79,13 +85,14 @@ namespace fdas
 
     private:
       std::unique_ptr<DeltaKernel<dim>> the_kernel;
-      unsigned int                      width  = 0;
-      std::size_t                       n_mark = 0;
-      double                            inv_hd = 1;
+      unsigned int                      width    = 0;
+      std::size_t                       n_mark   = 0;
+      double                            inv_hd   = 1;
       MPI_Comm                          mpi_comm = MPI_COMM_SELF;
-      // Per marker and axis: width storage offsets (index * stride) and weights.
-      std::vector<std::size_t>          offsets;
-      std::vector<double>               weights;
+      // Per marker and axis: width storage offsets (index * stride) and
+      // weights.
+      std::vector<std::size_t> offsets;
+      std::vector<double>      weights;
     };
   } // namespace Coupling
 } // namespace fdas

@@ -7,7 +7,8 @@ namespace fdas
 {
   namespace Coupling
   {
-    /// Peskin 4-point cosine-free kernel (sum phi^2 = 3/8, even and odd sums 1/2).
+    /// Peskin 4-point cosine-free kernel (sum phi^2 = 3/8, even and odd sums
+    /// 1/2).
     template <int dim>
     class PeskinFourPointKernel : public DeltaKernel<dim>
     {

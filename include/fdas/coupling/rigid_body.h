@@ -41,7 +41,8 @@ namespace fdas
       static void
       declare_parameters(dealii::ParameterHandler &prm);
 
-      /// Reads the current subsection; @p path (e.g. "Fluid/Rigid body 1") names it in errors.
+      /// Reads the current subsection; @p path (e.g. "Fluid/Rigid body 1")
+      /// names it in errors.
       void
       parse_parameters(dealii::ParameterHandler &prm, const std::string &path);
 
@@ -73,7 +74,8 @@ namespace fdas
       {
         return the_force;
       }
-      /// Torque about the body's centre (z component in 2D; 3 components in 3D).
+      /// Torque about the body's centre (z component in 2D; 3 components in
+      /// 3D).
       const dealii::Tensor<1, 3> &
       torque() const
       {
@@ -89,7 +91,8 @@ namespace fdas
       double
       coefficient_scale() const
       {
-        return 2.0 / (reference_velocity * reference_velocity * reference_length);
+        return 2.0 /
+               (reference_velocity * reference_velocity * reference_length);
       }
       /// Factor applied to force and torque columns (dimensional output).
       double
@@ -115,7 +118,8 @@ namespace fdas
       /// One line describing the body.
       std::string
       description() const;
-      /// Largest |u(X_m) - u_s(X_m)| after the correction of the last step (u^{n+1}).
+      /// Largest |u(X_m) - u_s(X_m)| after the correction of the last step
+      /// (u^{n+1}).
       double
       slip() const
       {
@@ -126,29 +130,30 @@ namespace fdas
       void
       reinit_kernels(const Fluid::NavierStokesSolver<dim> &fluid);
       void
-      prescribed_velocity(const double t, std::vector<std::array<double, dim>> &us) const;
+      prescribed_velocity(const double                          t,
+                          std::vector<std::array<double, dim>> &us) const;
 
-      std::string                                   path, body_name, shape, quadrature;
-      dealii::Point<dim>                            center;
-      double                                        radius = 0.5, length = 1;
-      dealii::Point<dim>                            lower, upper;
-      double                                        spacing = 0.5, retraction = 0;
-      double                                        reference_velocity = 1, reference_length = 1;
-      double                                        the_force_scale = 1;
-      std::unique_ptr<dealii::FunctionParser<dim>>  velocity_function;
-      bool                                          moving = false;
-      MPI_Comm                                      mpi_comm = MPI_COMM_SELF;
-      std::string                                   kernel;
+      std::string        path, body_name, shape, quadrature;
+      dealii::Point<dim> center;
+      double             radius = 0.5, length = 1;
+      dealii::Point<dim> lower, upper;
+      double             spacing = 0.5, retraction = 0;
+      double             reference_velocity = 1, reference_length = 1;
+      double             the_force_scale = 1;
+      std::unique_ptr<dealii::FunctionParser<dim>> velocity_function;
+      bool                                         moving   = false;
+      MPI_Comm                                     mpi_comm = MPI_COMM_SELF;
+      std::string                                  kernel;
 
-      std::vector<dealii::Point<dim>>               X;
-      std::vector<double>                           JxW;
-      std::array<std::vector<double>, dim>          lambda;
-      std::array<KernelInterpolation<dim>, dim>     interp;
-      dealii::Tensor<1, dim>                        momentum_old;
-      bool                                          have_momentum = false;
-      dealii::Tensor<1, dim>                        the_force;
-      dealii::Tensor<1, 3>                          the_torque, angular_old;
-      double                                        last_slip = 0;
+      std::vector<dealii::Point<dim>>           X;
+      std::vector<double>                       JxW;
+      std::array<std::vector<double>, dim>      lambda;
+      std::array<KernelInterpolation<dim>, dim> interp;
+      dealii::Tensor<1, dim>                    momentum_old;
+      bool                                      have_momentum = false;
+      dealii::Tensor<1, dim>                    the_force;
+      dealii::Tensor<1, 3>                      the_torque, angular_old;
+      double                                    last_slip = 0;
     };
   } // namespace Coupling
 } // namespace fdas

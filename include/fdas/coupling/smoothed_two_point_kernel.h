@@ -7,7 +7,8 @@ namespace fdas
 {
   namespace Coupling
   {
-    /// Smoothed 2-point kernel (paper Eq. 17), the quadratic B-spline: 3/4 - r^2 for |r| <= 1/2, (3/2 - |r|)^2 / 2 for 1/2 <= |r| <= 3/2.
+    /// Smoothed 2-point kernel (paper Eq. 17), the quadratic B-spline: 3/4 -
+    /// r^2 for |r| <= 1/2, (3/2 - |r|)^2 / 2 for 1/2 <= |r| <= 3/2.
     template <int dim>
     class SmoothedTwoPointKernel : public DeltaKernel<dim>
     {

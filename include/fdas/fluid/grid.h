@@ -37,12 +37,15 @@ namespace fdas
       double h = 0;
       /// Width of the ghost layer on each side.
       unsigned int n_ghost = 0;
-      /// Logical index of the first stored non-ghost point per axis (slab start on the last axis).
+      /// Logical index of the first stored non-ghost point per axis (slab start
+      /// on the last axis).
       std::array<int, dim> first_index{};
-      /// Logical range [owned_begin, owned_end) of the points this rank owns (ghosts
-      /// beyond a physical boundary included; on the slab axis the slab only).
+      /// Logical range [owned_begin, owned_end) of the points this rank owns
+      /// (ghosts beyond a physical boundary included; on the slab axis the slab
+      /// only).
       std::array<int, dim> owned_begin{}, owned_end{};
-      /// Number of logical points per axis of the whole grid (cells, or cells + 1 for faces).
+      /// Number of logical points per axis of the whole grid (cells, or cells +
+      /// 1 for faces).
       std::array<unsigned int, dim> n_global{};
 
       /// Total number of stored values.
@@ -61,7 +64,9 @@ namespace fdas
       {
         std::size_t s = 0;
         for (unsigned int a = 0; a < dim; ++a)
-          s += static_cast<std::size_t>(l[a] - first_index[a] + static_cast<int>(n_ghost)) * stride[a];
+          s += static_cast<std::size_t>(l[a] - first_index[a] +
+                                        static_cast<int>(n_ghost)) *
+               stride[a];
         return s;
       }
 
@@ -87,14 +92,17 @@ namespace fdas
     class Grid
     {
     public:
-      /// Ghost layers on every side: the 4-point kernel needs 2, the stencils 1.
+      /// Ghost layers on every side: the 4-point kernel needs 2, the
+      /// stencils 1.
       static constexpr unsigned int n_ghost = 2;
 
-      /// Declares "Lower corner", "Box size", "Cells along x" in the current subsection.
+      /// Declares "Lower corner", "Box size", "Cells along x" in the current
+      /// subsection.
       static void
       declare_parameters(dealii::ParameterHandler &prm);
 
-      /// Reads the current subsection and calls initialize(); @p path names it in errors.
+      /// Reads the current subsection and calls initialize(); @p path names it
+      /// in errors.
       void
       parse_parameters(dealii::ParameterHandler &prm,
                        const std::string        &path = "Fluid/Grid",
@@ -106,11 +114,11 @@ namespace fdas
        * whole multiple of h = size[0]/n_cells_x (1e-10 relative).
        */
       void
-      initialize(const dealii::Point<dim>          &lower,
-                 const dealii::Tensor<1, dim>      &size,
-                 const unsigned int                 n_cells_x,
-                 const MPI_Comm                     comm = MPI_COMM_WORLD,
-                 const std::string                 &path = "Fluid/Grid");
+      initialize(const dealii::Point<dim>     &lower,
+                 const dealii::Tensor<1, dim> &size,
+                 const unsigned int            n_cells_x,
+                 const MPI_Comm                comm = MPI_COMM_WORLD,
+                 const std::string            &path = "Fluid/Grid");
 
       /// Grid spacing.
       double
@@ -184,18 +192,19 @@ namespace fdas
        * lattice, faces slab_begin..slab_end, the last one shared).
        */
       Lattice<dim>
-      lattice(const unsigned int c, const std::array<bool, dim> &periodic) const;
+      lattice(const unsigned int           c,
+              const std::array<bool, dim> &periodic) const;
 
       /// Number of cells of the whole grid.
       std::size_t
       n_total_cells() const;
 
     private:
-      double                           spacing = 0;
-      std::array<unsigned int, dim>    cells{};
-      dealii::Point<dim>               lower_corner;
-      unsigned int                     local_begin = 0, local_end = 0;
-      unsigned int                     n_mpi_ranks = 1;
+      double                        spacing = 0;
+      std::array<unsigned int, dim> cells{};
+      dealii::Point<dim>            lower_corner;
+      unsigned int                  local_begin = 0, local_end = 0;
+      unsigned int                  n_mpi_ranks = 1;
     };
   } // namespace Fluid
 } // namespace fdas

@@ -62,19 +62,23 @@ namespace fdas
       static void
       declare_parameters(dealii::ParameterHandler &prm);
 
-      /// Reads subsection "Fluid", checks it (InputError) and sets up grid, fields, plans.
+      /// Reads subsection "Fluid", checks it (InputError) and sets up grid,
+      /// fields, plans.
       void
       parse_parameters(dealii::ParameterHandler &prm);
 
-      /// Samples @p u0 (dim components, lab coordinates, at time()) on the faces.
+      /// Samples @p u0 (dim components, lab coordinates, at time()) on the
+      /// faces.
       void
       set_initial_velocity(const dealii::Function<dim> &u0);
 
-      /// Samples @p p0 at the cell centres (the pressure at t - dt/2 of the first step).
+      /// Samples @p p0 at the cell centres (the pressure at t - dt/2 of the
+      /// first step).
       void
       set_initial_pressure(const dealii::Function<dim> &p0);
 
-      /// Replaces the "Frame velocity" expression by a fixed value (the coupling's U).
+      /// Replaces the "Frame velocity" expression by a fixed value (the
+      /// coupling's U).
       void
       set_frame_velocity(const dealii::Tensor<1, dim> &U);
 
@@ -93,7 +97,8 @@ namespace fdas
         return comp[c].force;
       }
 
-      /// Replaces 'Time step' (the largest step; the simulator shortens the last one).
+      /// Replaces 'Time step' (the largest step; the simulator shortens the
+      /// last one).
       void
       set_maximum_time_step(const double dt)
       {
@@ -109,7 +114,8 @@ namespace fdas
       void
       clear_body_force();
 
-      /// Advances one step; returns the step size. Throws NumericalError on CFL or NaN.
+      /// Advances one step; returns the step size. Throws NumericalError on CFL
+      /// or NaN.
       double
       step();
 
@@ -134,11 +140,13 @@ namespace fdas
         return p;
       }
 
-      /// Lattice of velocity component @p c, or of the pressure for @p c == dim.
+      /// Lattice of velocity component @p c, or of the pressure for @p c ==
+      /// dim.
       Lattice<dim>
       lattice(const unsigned int c) const;
 
-      /// Logical range [begin, end) of this rank's unknowns of component @p c along axis @p a.
+      /// Logical range [begin, end) of this rank's unknowns of component @p c
+      /// along axis @p a.
       std::pair<int, int>
       unknown_range(const unsigned int c, const unsigned int a) const
       {
@@ -149,7 +157,8 @@ namespace fdas
       void
       update_ghosts();
 
-      /// Maximum over cells of |div u| times h divided by max |u| (relative divergence).
+      /// Maximum over cells of |div u| times h divided by max |u| (relative
+      /// divergence).
       double
       relative_divergence() const;
 
@@ -207,23 +216,26 @@ namespace fdas
       enum class Closure
       {
         periodic,
-        face_dirichlet,  // normal component prescribed on the face
-        face_neumann,    // normal component, zero normal derivative (outflow)
-        cell_quadratic,  // tangential, prescribed: quadratic through the wall value
-        cell_linear,     // tangential, prescribed: linear (2nd tangential wall in 3D)
-        cell_neumann     // tangential, zero normal derivative (outflow)
+        face_dirichlet, // normal component prescribed on the face
+        face_neumann,   // normal component, zero normal derivative (outflow)
+        cell_quadratic, // tangential, prescribed: quadratic through the wall
+                        // value
+        cell_linear, // tangential, prescribed: linear (2nd tangential wall in
+                     // 3D)
+        cell_neumann // tangential, zero normal derivative (outflow)
       };
 
       struct Component
       {
-        Lattice<dim>                                 lat;
-        // Unknowns on this rank (the last axis cut to the slab) and the global first one.
-        std::array<int, dim>                         begin, end;
-        int                                          global_begin = 0;
-        std::array<std::array<Closure, 2>, dim>      closure;
-        std::vector<double>                          u, conv, conv_old, force;
-        std::array<std::vector<double>, 2 * dim>     wall;
-        SeparableSolver<dim>                         solver;
+        Lattice<dim> lat;
+        // Unknowns on this rank (the last axis cut to the slab) and the global
+        // first one.
+        std::array<int, dim>                     begin, end;
+        int                                      global_begin = 0;
+        std::array<std::array<Closure, 2>, dim>  closure;
+        std::vector<double>                      u, conv, conv_old, force;
+        std::array<std::vector<double>, 2 * dim> wall;
+        SeparableSolver<dim>                     solver;
       };
 
       void
@@ -235,7 +247,10 @@ namespace fdas
       void
       fill_pressure_ghosts(std::vector<double> &q) const;
       void
-      exchange_slab_ghosts(std::vector<double> &v, const Lattice<dim> &L, const bool face, const bool periodic) const;
+      exchange_slab_ghosts(std::vector<double> &v,
+                           const Lattice<dim>  &L,
+                           const bool           face,
+                           const bool           periodic) const;
       std::array<int, dim>
       cells_begin() const;
       std::array<int, dim>
@@ -243,26 +258,28 @@ namespace fdas
       std::string
       face_name(const unsigned int f) const;
 
-      MPI_Comm                                                  mpi_comm;
-      Grid<dim>                                                 the_grid;
-      double                                                    Re      = 100;
-      double                                                    dt_max  = 1e-3;
-      double                                                    cfl_target = 0;
-      double                                                    cfl_bound  = 0.6;
-      unsigned int                                              fftw_flags = FFTW_MEASURE;
-      unsigned int                                              fftw_threads = 1;
-      std::array<BoundaryType, 2 * dim>                         face_type;
-      std::array<std::unique_ptr<dealii::FunctionParser<dim>>, 2 * dim> face_velocity;
-      std::unique_ptr<dealii::FunctionParser<dim>>              frame_function, force_function;
-      bool                                                      has_force_function = false;
-      bool                                                      frame_fixed        = false;
-      dealii::Tensor<1, dim>                                    frame_value;
+      MPI_Comm                          mpi_comm;
+      Grid<dim>                         the_grid;
+      double                            Re           = 100;
+      double                            dt_max       = 1e-3;
+      double                            cfl_target   = 0;
+      double                            cfl_bound    = 0.6;
+      unsigned int                      fftw_flags   = FFTW_MEASURE;
+      unsigned int                      fftw_threads = 1;
+      std::array<BoundaryType, 2 * dim> face_type;
+      std::array<std::unique_ptr<dealii::FunctionParser<dim>>, 2 * dim>
+                                                   face_velocity;
+      std::unique_ptr<dealii::FunctionParser<dim>> frame_function,
+        force_function;
+      bool                   has_force_function = false;
+      bool                   frame_fixed        = false;
+      dealii::Tensor<1, dim> frame_value;
 
-      std::array<Component, dim>                                comp;
-      Lattice<dim>                                              plat;
-      std::vector<double>                                       p, phi, div;
-      std::array<std::array<Closure, 2>, dim>                   pclosure;
-      SeparableSolver<dim>                                      poisson;
+      std::array<Component, dim>              comp;
+      Lattice<dim>                            plat;
+      std::vector<double>                     p, phi, div;
+      std::array<std::array<Closure, 2>, dim> pclosure;
+      SeparableSolver<dim>                    poisson;
 
       double       t = 0, dt_last = 0, dt_old = 0, cfl_last = 0;
       unsigned int n_steps = 0;

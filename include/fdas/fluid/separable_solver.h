@@ -1,11 +1,10 @@
 #ifndef fdas_fluid_separable_solver_h
 #define fdas_fluid_separable_solver_h
 
-#include <mpi.h>
-#include <fftw3.h>
-
 #include <array>
 #include <cstddef>
+#include <fftw3.h>
+#include <mpi.h>
 #include <vector>
 
 namespace fdas
@@ -31,7 +30,8 @@ namespace fdas
       double normalization = 1;
       /// Eigenvalues of the 1D operator (units 1/h^2), in forward-output order.
       std::vector<double> eigenvalues;
-      /// Tridiagonal 1D operator: row j is lower[j] x_{j-1} + diag[j] x_j + upper[j] x_{j+1}.
+      /// Tridiagonal 1D operator: row j is lower[j] x_{j-1} + diag[j] x_j +
+      /// upper[j] x_{j+1}.
       std::vector<double> lower, diag, upper;
     };
 
@@ -40,13 +40,15 @@ namespace fdas
     {
       /// Paired with the other end.
       periodic,
-      /// Value given (zero in the operator; its contribution goes to the right-hand side).
+      /// Value given (zero in the operator; its contribution goes to the
+      /// right-hand side).
       dirichlet,
       /// Zero normal derivative.
       neumann
     };
 
-    /// A 1D second difference and the logical range [begin, end) of its unknowns.
+    /// A 1D second difference and the logical range [begin, end) of its
+    /// unknowns.
     struct AxisDiscretization
     {
       /// The operator in the form the fast solver takes.
@@ -96,7 +98,8 @@ namespace fdas
 
       /// Plans the transforms (FFTW_MEASURE or FFTW_ESTIMATE in @p fftw_flags).
       void
-      reinit(const std::array<AxisOperator, dim> &axes, const unsigned int fftw_flags);
+      reinit(const std::array<AxisOperator, dim> &axes,
+             const unsigned int                   fftw_flags);
 
       /**
        * The same for a last axis distributed over the ranks of @p comm: this
@@ -150,15 +153,16 @@ namespace fdas
       void
       transpose_to_slabs();
 
-      // Distributed last axis: slab rows of every rank, column chunks of every rank.
-      MPI_Comm                 mpi_comm    = MPI_COMM_SELF;
-      int                      n_ranks     = 1, rank = 0;
-      std::vector<int>         row_begin, row_size, col_begin, col_size;
-      std::size_t              n_columns   = 1; // product of all but the last axis
-      double                  *columns     = nullptr;
-      fftw_plan                column_forward = nullptr, column_backward = nullptr;
-      std::vector<double>      pack;
-      std::vector<int>         counts_a, displs_a, counts_b, displs_b;
+      // Distributed last axis: slab rows of every rank, column chunks of every
+      // rank.
+      MPI_Comm            mpi_comm = MPI_COMM_SELF;
+      int                 n_ranks = 1, rank = 0;
+      std::vector<int>    row_begin, row_size, col_begin, col_size;
+      std::size_t         n_columns = 1; // product of all but the last axis
+      double             *columns   = nullptr;
+      fftw_plan           column_forward = nullptr, column_backward = nullptr;
+      std::vector<double> pack;
+      std::vector<int>    counts_a, displs_a, counts_b, displs_b;
 
       std::array<AxisOperator, dim> ops;
       int                           tridiagonal_axis = -1;

@@ -13,8 +13,10 @@ namespace fdas
      * into stress and tangent by forward-mode automatic differentiation.
      *
      * @p Derived provides
-     *   template <typename Number> Number distortional_energy(const Tensor<2,dim,Number> &Fe, material_id) const;
-     *   template <typename Number> Number volumetric_energy(const Tensor<2,dim,Number> &Fe, material_id) const;
+     *   template <typename Number> Number distortional_energy(const
+     * Tensor<2,dim,Number> &Fe, material_id) const; template <typename Number>
+     * Number volumetric_energy(const Tensor<2,dim,Number> &Fe, material_id)
+     * const;
      *
      * The independent variables are the dim^2 entries of Fe = F Fa^-1
      * (formed in doubles), so no AD arithmetic is spent on the product with
@@ -38,7 +40,7 @@ namespace fdas
       using AD2 = Sacado::Fad::SFad<AD1, n_independent>;
 
       double
-      energy(const dealii::Tensor<2, dim> &Fe,
+      energy(const dealii::Tensor<2, dim>    &Fe,
              const dealii::types::material_id id) const override
       {
         const Derived &self = static_cast<const Derived &>(*this);
@@ -47,13 +49,13 @@ namespace fdas
       }
 
       void
-      evaluate(const dealii::Tensor<2, dim> &F,
-               const dealii::Tensor<2, dim> &Fa_inverse,
-               const double                  det_Fa,
+      evaluate(const dealii::Tensor<2, dim>    &F,
+               const dealii::Tensor<2, dim>    &Fa_inverse,
+               const double                     det_Fa,
                const dealii::types::material_id id,
-               const EnergyPart              part,
-               const bool                    want_tangent,
-               Response<dim>                &response) const override
+               const EnergyPart                 part,
+               const bool                       want_tangent,
+               Response<dim>                   &response) const override
       {
         if (want_tangent)
           evaluate_ad<AD2>(F, Fa_inverse, det_Fa, id, part, response);
@@ -74,12 +76,12 @@ namespace fdas
 
       template <typename Number>
       void
-      evaluate_ad(const dealii::Tensor<2, dim> &F,
-                  const dealii::Tensor<2, dim> &Fa_inverse,
-                  const double                  det_Fa,
+      evaluate_ad(const dealii::Tensor<2, dim>    &F,
+                  const dealii::Tensor<2, dim>    &Fa_inverse,
+                  const double                     det_Fa,
                   const dealii::types::material_id id,
-                  const EnergyPart              part,
-                  Response<dim>                &response) const
+                  const EnergyPart                 part,
+                  Response<dim>                   &response) const
       {
         const dealii::Tensor<2, dim>   Fe_value = F * Fa_inverse;
         dealii::Tensor<2, dim, Number> Fe;

@@ -55,24 +55,27 @@ namespace fdas
 
       /// Energy only, for diagnostics (both parts).
       virtual double
-      energy(const dealii::Tensor<2, dim> &Fe,
+      energy(const dealii::Tensor<2, dim>    &Fe,
              const dealii::types::material_id id) const = 0;
 
-      /// Energy, P and (if @p want_tangent) A of one part, for total F and Fa^-1.
+      /// Energy, P and (if @p want_tangent) A of one part, for total F and
+      /// Fa^-1.
       virtual void
-      evaluate(const dealii::Tensor<2, dim> &F,
-               const dealii::Tensor<2, dim> &Fa_inverse,
-               const double                  det_Fa,
+      evaluate(const dealii::Tensor<2, dim>    &F,
+               const dealii::Tensor<2, dim>    &Fa_inverse,
+               const double                     det_Fa,
                const dealii::types::material_id id,
-               const EnergyPart              part,
-               const bool                    want_tangent,
-               Response<dim>                &response) const = 0;
+               const EnergyPart                 part,
+               const bool                       want_tangent,
+               Response<dim>                   &response) const = 0;
 
-      /// The shear modulus for the paper's diagnostic energy (G/2) tr(Fe Fe^T - I).
+      /// The shear modulus for the paper's diagnostic energy (G/2) tr(Fe Fe^T -
+      /// I).
       virtual double
       shear_modulus(const dealii::types::material_id id) const = 0;
 
-      /// The small-strain P-wave modulus (lambda + 2 G), for time-step estimates.
+      /// The small-strain P-wave modulus (lambda + 2 G), for time-step
+      /// estimates.
       virtual double
       p_wave_modulus(const dealii::types::material_id id) const = 0;
 

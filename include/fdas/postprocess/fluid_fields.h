@@ -12,7 +12,9 @@ namespace fdas
     /// Calls f(l) for every logical index in [lo, hi) (x fastest).
     template <int dim, typename F>
     inline void
-    for_each_index(const std::array<int, dim> &lo, const std::array<int, dim> &hi, F &&f)
+    for_each_index(const std::array<int, dim> &lo,
+                   const std::array<int, dim> &hi,
+                   F                         &&f)
     {
       std::array<int, dim> l;
       if constexpr (dim == 2)
@@ -33,8 +35,10 @@ namespace fdas
     /// This rank's unknowns of velocity component @p c.
     template <int dim>
     inline void
-    unknowns(const Fluid::NavierStokesSolver<dim> &fluid, const unsigned int c,
-             std::array<int, dim> &lo, std::array<int, dim> &hi)
+    unknowns(const Fluid::NavierStokesSolver<dim> &fluid,
+             const unsigned int                    c,
+             std::array<int, dim>                 &lo,
+             std::array<int, dim>                 &hi)
     {
       for (unsigned int a = 0; a < dim; ++a)
         {
@@ -47,7 +51,9 @@ namespace fdas
     /// This rank's cells (the slab along the last axis).
     template <int dim>
     inline void
-    cells(const Fluid::NavierStokesSolver<dim> &fluid, std::array<int, dim> &lo, std::array<int, dim> &hi)
+    cells(const Fluid::NavierStokesSolver<dim> &fluid,
+          std::array<int, dim>                 &lo,
+          std::array<int, dim>                 &hi)
     {
       for (unsigned int a = 0; a < dim; ++a)
         {
@@ -66,16 +72,19 @@ namespace fdas
      */
     template <int dim>
     inline double
-    vorticity(const Fluid::NavierStokesSolver<dim> &fluid, const std::array<int, dim> &l, const unsigned int k)
+    vorticity(const Fluid::NavierStokesSolver<dim> &fluid,
+              const std::array<int, dim>           &l,
+              const unsigned int                    k)
     {
-      const unsigned int i = (dim == 2 ? 0 : (k + 1) % 3), j = (dim == 2 ? 1 : (k + 2) % 3);
-      const double       ih = 1.0 / fluid.grid().h();
-      std::array<int, dim> m = l;
-      const auto          Li = fluid.lattice(i), Lj = fluid.lattice(j);
-      const auto         &ui = fluid.velocity(i), &uj = fluid.velocity(j);
+      const unsigned int i    = (dim == 2 ? 0 : (k + 1) % 3),
+                         j    = (dim == 2 ? 1 : (k + 2) % 3);
+      const double         ih = 1.0 / fluid.grid().h();
+      std::array<int, dim> m  = l;
+      const auto           Li = fluid.lattice(i), Lj = fluid.lattice(j);
+      const auto          &ui = fluid.velocity(i), &uj = fluid.velocity(j);
       m[i] -= 1;
       const double duj_dxi = (uj[Lj.index(l)] - uj[Lj.index(m)]) * ih;
-      m = l;
+      m                    = l;
       m[j] -= 1;
       const double dui_dxj = (ui[Li.index(l)] - ui[Li.index(m)]) * ih;
       return duj_dxi - dui_dxj;

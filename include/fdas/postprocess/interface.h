@@ -60,6 +60,9 @@ namespace fdas
 
 /// Registers a postprocessor class template for dim = 2 and 3.
 #define FDAS_REGISTER_POSTPROCESSOR(classname, name, description) \
-  FDAS_REGISTER_PLUGIN(::fdas::Postprocess::Interface, classname, name, description)
+  FDAS_REGISTER_PLUGIN(::fdas::Postprocess::Interface,            \
+                       classname,                                 \
+                       name,                                      \
+                       description)
 
 #endif

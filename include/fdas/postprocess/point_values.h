@@ -34,7 +34,7 @@ namespace fdas
       execute(const Simulator<dim> &simulator, Statistics &statistics) override;
 
     private:
-      std::vector<std::string>       names;
+      std::vector<std::string>        names;
       std::vector<dealii::Point<dim>> points;
     };
   } // namespace Postprocess

@@ -13,10 +13,10 @@ namespace fdas
   {
     /**
      * Benchmark result lines at the end of a run:
-     * "result: <quantity> = <value> reference = <value> relative_error = <value>".
-     * Each quantity is an operation on a statistics column: final value,
-     * mean / amplitude (Turek-Hron: (max +- min)/2 over the last period) or
-     * frequency (from upward crossings of the mean), after a start time.
+     * "result: <quantity> = <value> reference = <value> relative_error =
+     * <value>". Each quantity is an operation on a statistics column: final
+     * value, mean / amplitude (Turek-Hron: (max +- min)/2 over the last period)
+     * or frequency (from upward crossings of the mean), after a start time.
      */
     template <int dim>
     class ReferenceComparison : public Interface<dim>

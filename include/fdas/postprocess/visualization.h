@@ -31,9 +31,9 @@ namespace fdas
       execute(const Simulator<dim> &simulator, Statistics &statistics) override;
 
     private:
-      double                                   interval = 0.1;
-      double                                   next_time = 0;
-      unsigned int                             index     = 0;
+      double                                      interval  = 0.1;
+      double                                      next_time = 0;
+      unsigned int                                index     = 0;
       std::vector<std::pair<double, std::string>> records;
     };
   } // namespace Postprocess

@@ -5,6 +5,7 @@
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
+
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
@@ -46,7 +47,8 @@ namespace fdas
     {
       /// The seed paper's E = integral of (G/2) tr(Fe Fe^T - I).
       double strain_energy = 0;
-      /// Stored energy: integral of det(Fa) psi(Fe), as integrated by the solver.
+      /// Stored energy: integral of det(Fa) psi(Fe), as integrated by the
+      /// solver.
       double elastic_energy = 0;
       /// Integral of (rho_r/2)|v|^2.
       double kinetic_energy = 0;
@@ -60,7 +62,8 @@ namespace fdas
       double max_elastic_strain = 0;
       /// Largest |P| (Frobenius) at the Gauss points, if requested.
       double max_stress = 0;
-      /// Cauchy stress averaged over the current volume (row major), if requested.
+      /// Cauchy stress averaged over the current volume (row major), if
+      /// requested.
       std::vector<double> mean_stress;
     };
 
@@ -168,10 +171,12 @@ namespace fdas
 
       /// One step of the time integrator from t_new - dt to t_new.
       void
-      advance_single(const unsigned int step, const double t_new, const double dt);
+      advance_single(const unsigned int step,
+                     const double       t_new,
+                     const double       dt);
 
       void
-      solve_linear(dealii::TrilinosWrappers::MPI::Vector &du,
+      solve_linear(dealii::TrilinosWrappers::MPI::Vector       &du,
                    const dealii::TrilinosWrappers::MPI::Vector &rhs);
 
       double
@@ -186,26 +191,26 @@ namespace fdas
       void
       assemble_mass_and_body_force();
 
-      MPI_Comm                         mpi_communicator;
+      MPI_Comm                          mpi_communicator;
       const dealii::ConditionalOStream &pcout;
 
       // Parameters.
-      std::string                  geometry_name, material_name;
-      std::unique_ptr<Geometry::Interface<dim>>      geometry;
+      std::string                               geometry_name, material_name;
+      std::unique_ptr<Geometry::Interface<dim>> geometry;
       std::unique_ptr<MaterialModel::Interface<dim>> material;
       Actuation::ActiveStrain<dim>                   active_strain;
       double                                         density_ratio = 1;
-      std::set<dealii::types::boundary_id>           clamped_ids, prescribed_ids;
-      std::unique_ptr<dealii::FunctionParser<dim>>   prescribed_displacement;
-      std::unique_ptr<dealii::FunctionParser<dim>>   material_id_function;
-      bool                                           pin_rigid_modes = false;
-      TimeIntegrator                                 integrator = TimeIntegrator::implicit;
-      double       newton_rel_tol = 1e-10, newton_abs_tol = 1e-12;
-      unsigned int newton_max_iterations = 25;
-      unsigned int max_step_halvings     = 4;
-      unsigned int substeps_last_step    = 0;
-      bool         line_search = true;
-      std::string  linear_solver = "direct";
+      std::set<dealii::types::boundary_id>         clamped_ids, prescribed_ids;
+      std::unique_ptr<dealii::FunctionParser<dim>> prescribed_displacement;
+      std::unique_ptr<dealii::FunctionParser<dim>> material_id_function;
+      bool                                         pin_rigid_modes = false;
+      TimeIntegrator         integrator     = TimeIntegrator::implicit;
+      double                 newton_rel_tol = 1e-10, newton_abs_tol = 1e-12;
+      unsigned int           newton_max_iterations = 25;
+      unsigned int           max_step_halvings     = 4;
+      unsigned int           substeps_last_step    = 0;
+      bool                   line_search           = true;
+      std::string            linear_solver         = "direct";
       dealii::Tensor<1, dim> gravity;
 
       // Discretization.
@@ -213,32 +218,33 @@ namespace fdas
       dealii::FESystem<dim>                             fe;
       dealii::DoFHandler<dim>                           dof_handler;
       dealii::MappingQ<dim>                             mapping;
-      dealii::IndexSet                                  locally_owned, locally_relevant;
-      dealii::AffineConstraints<double>                 constraints;
-      dealii::TrilinosWrappers::SparseMatrix            tangent, mass;
+      dealii::IndexSet                       locally_owned, locally_relevant;
+      dealii::AffineConstraints<double>      constraints;
+      dealii::TrilinosWrappers::SparseMatrix tangent, mass;
       // Serial copy of the tangent for UMFPACK (one rank only).
-      dealii::SparsityPattern                           serial_pattern;
-      dealii::SparseMatrix<double>                      serial_matrix;
-      bool                                              use_umfpack = false;
+      dealii::SparsityPattern               serial_pattern;
+      dealii::SparseMatrix<double>          serial_matrix;
+      bool                                  use_umfpack = false;
       dealii::TrilinosWrappers::MPI::Vector u, u_old, u_older, velocity,
         acceleration, body_force, residual_vector, newton_update, u_predicted;
       std::vector<Actuation::ActiveStrainValue<dim>> fa_gauss, fa_center;
       // Actuation at both ends of a step that had to be sub-divided.
       std::vector<Actuation::ActiveStrainValue<dim>> fa_gauss_t0, fa_center_t0,
         fa_gauss_t1, fa_center_t1;
-      bool   blend_actuation = false;
-      double outer_t0 = 0, outer_t1 = 0;
-      double   inertia_coefficient = 0;
-      unsigned int newton_iterations = 0;
-      double       current_dt        = 0;
-      double       body_diameter     = 1;
-      double       potential         = 0;
-      double       residual_scale    = 0;
-      mutable std::map<std::array<double, dim>,
-                       std::pair<typename dealii::DoFHandler<dim>::active_cell_iterator,
-                                 dealii::Point<dim>>>
-        point_cache;
-      bool         first_step        = true;
+      bool         blend_actuation = false;
+      double       outer_t0 = 0, outer_t1 = 0;
+      double       inertia_coefficient = 0;
+      unsigned int newton_iterations   = 0;
+      double       current_dt          = 0;
+      double       body_diameter       = 1;
+      double       potential           = 0;
+      double       residual_scale      = 0;
+      mutable std::map<
+        std::array<double, dim>,
+        std::pair<typename dealii::DoFHandler<dim>::active_cell_iterator,
+                  dealii::Point<dim>>>
+           point_cache;
+      bool first_step = true;
     };
   } // namespace Solid
 } // namespace fdas

@@ -1,5 +1,6 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/tensor.h>
+
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria_accessor.h>
@@ -84,33 +85,36 @@ namespace fdas
                         "(R1 sin(theta) cos(phi), R2 cos(theta), R3 sin(theta) "
                         "sin(phi)); 90 = half ellipsoid (the paper's bell). "
                         "The rim (theta = opening angle) has boundary id 0.");
-      prm.declare_entry("Thickness",
-                        "0.03",
-                        Patterns::Double(0),
-                        "Thickness h of the bell wall (> 0), measured along the "
-                        "inward normal of the outer surface. The outer surface "
-                        "(the ellipsoid) has boundary id 3, the inner "
-                        "(subumbrellar) surface id 2. Must stay below the local "
-                        "radius of curvature (checked).");
-      prm.declare_entry("Top thickening",
-                        "0",
-                        Patterns::Double(0),
-                        "Extra thickness epsilon at the apex (the paper uses "
-                        "0.1). Modelling choice (the paper gives no profile): "
-                        "t(s) = h + epsilon (1 - (s/s_t)^2)^2 for s < s_t, "
-                        "t = h beyond, s = meridional arc length from the apex, "
-                        "s_t = (Thickened fraction) * (arc length to the rim); "
-                        "flat at the apex, zero slope where it joins h.");
+      prm.declare_entry(
+        "Thickness",
+        "0.03",
+        Patterns::Double(0),
+        "Thickness h of the bell wall (> 0), measured along the "
+        "inward normal of the outer surface. The outer surface "
+        "(the ellipsoid) has boundary id 3, the inner "
+        "(subumbrellar) surface id 2. Must stay below the local "
+        "radius of curvature (checked).");
+      prm.declare_entry(
+        "Top thickening",
+        "0",
+        Patterns::Double(0),
+        "Extra thickness epsilon at the apex (the paper uses "
+        "0.1). Modelling choice (the paper gives no profile): "
+        "t(s) = h + epsilon (1 - (s/s_t)^2)^2 for s < s_t, "
+        "t = h beyond, s = meridional arc length from the apex, "
+        "s_t = (Thickened fraction) * (arc length to the rim); "
+        "flat at the apex, zero slope where it joins h.");
       prm.declare_entry("Thickened fraction",
                         "0.5",
                         Patterns::Double(0, 1),
                         "Fraction of the apex-to-rim arc length over which the "
                         "top thickening decays to zero (> 0).");
-      prm.declare_entry("Global refinements",
-                        "3",
-                        Patterns::Integer(0, 10),
-                        "Refinements of the 5-cell unit disk that is mapped onto "
-                        "the bell: 5 * 4^n cells per layer.");
+      prm.declare_entry(
+        "Global refinements",
+        "3",
+        Patterns::Integer(0, 10),
+        "Refinements of the 5-cell unit disk that is mapped onto "
+        "the bell: 5 * 4^n cells per layer.");
       prm.declare_entry("Cells across thickness",
                         "2",
                         Patterns::Integer(1),
@@ -129,10 +133,9 @@ namespace fdas
       R1     = prm.get_double("Semi-axis R1");
       R2     = prm.get_double("Semi-axis R2");
       R3     = prm.get_double("Semi-axis R3");
-      for (const auto &[name, value] :
-           {std::make_pair("Semi-axis R1", R1),
-            std::make_pair("Semi-axis R2", R2),
-            std::make_pair("Semi-axis R3", R3)})
+      for (const auto &[name, value] : {std::make_pair("Semi-axis R1", R1),
+                                        std::make_pair("Semi-axis R2", R2),
+                                        std::make_pair("Semi-axis R3", R3)})
         if (!(value > 0))
           throw InputError(bell_path + name, "must be positive.");
       const double angle = prm.get_double("Opening angle");
@@ -212,7 +215,7 @@ namespace fdas
       const double ct    = std::cos(theta);
       const double phi   = std::atan2(v, u);
       // Outward normal ~ grad of the ellipsoid function.
-      double n[3] = {sc * u / R1, ct / R2, sc * v / R3};
+      double       n[3] = {sc * u / R1, ct / R2, sc * v / R3};
       const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
       const double d    = (1. - q) * local_thickness(theta, phi) / norm;
       return make_point<dim>(center[0] + R1 * sc * u - d * n[0],
@@ -237,8 +240,8 @@ namespace fdas
           using namespace dealii;
           // Fundamental forms by central differences in (u, v), which is a
           // regular parametrization also at the apex.
-          const double e  = 1e-4;
-          const auto   S  = [&](const double a, const double b) {
+          const double e = 1e-4;
+          const auto   S = [&](const double a, const double b) {
             return map_uvq(a, b, 1.);
           };
           const Point<3>     S0 = S(u, v);
@@ -254,16 +257,16 @@ namespace fdas
           Tensor<1, 3> n = cross_product_3d(Su, Sv);
           n /= n.norm();
           Tensor<2, 2> I, II;
-          I[0][0]  = Su * Su;
-          I[0][1]  = I[1][0] = Su * Sv;
-          I[1][1]  = Sv * Sv;
-          II[0][0] = Suu * n;
+          I[0][0] = Su * Su;
+          I[0][1] = I[1][0] = Su * Sv;
+          I[1][1]           = Sv * Sv;
+          II[0][0]          = Suu * n;
           II[0][1] = II[1][0] = Suv * n;
-          II[1][1] = Svv * n;
+          II[1][1]            = Svv * n;
           // Principal curvatures: eigenvalues of I^-1 II.
-          const Tensor<2, 2> W     = invert(I) * II;
-          const double       tr    = trace(W) / 2;
-          const double       disc  = std::sqrt(std::max(0., tr * tr - determinant(W)));
+          const Tensor<2, 2> W  = invert(I) * II;
+          const double       tr = trace(W) / 2;
+          const double disc = std::sqrt(std::max(0., tr * tr - determinant(W)));
           return std::max(std::abs(tr + disc), std::abs(tr - disc));
         }
       else
@@ -287,13 +290,16 @@ namespace fdas
           Triangulation<2> flat;
           GridGenerator::flatten_triangulation(ball, flat);
           Triangulation<3> extruded;
-          GridGenerator::extrude_triangulation(flat, n_layers + 1, 1., extruded);
+          GridGenerator::extrude_triangulation(flat,
+                                               n_layers + 1,
+                                               1.,
+                                               extruded);
           for (const auto &cell : extruded.active_cell_iterators())
             for (const auto &face : cell->face_iterators())
               if (face->at_boundary())
                 {
                   const double z = face->center()[2];
-                  face->set_boundary_id(std::abs(z) < 1e-10       ? 2 :
+                  face->set_boundary_id(std::abs(z) < 1e-10      ? 2 :
                                         std::abs(z - 1.) < 1e-10 ? 3 :
                                                                    0);
                 }
@@ -304,7 +310,8 @@ namespace fdas
           for (const auto &p : flat.get_vertices())
             {
               const double u = opening_angle * p[0], v = -opening_angle * p[1];
-              const double t = local_thickness(std::hypot(u, v), std::atan2(v, u));
+              const double t =
+                local_thickness(std::hypot(u, v), std::atan2(v, u));
               const double kappa = max_curvature(u, v);
               if (!(t * kappa < 1))
                 throw InputError(
@@ -334,8 +341,9 @@ namespace fdas
             if (!(cell->measure() > 0))
               throw InputError(bell_path + "Thickness",
                                "inverted cell (the inner surface folds over "
-                               "itself) near (" + str(cell->center()[0]) +
-                                 ", " + str(cell->center()[1]) + ", " +
+                               "itself) near (" +
+                                 str(cell->center()[0]) + ", " +
+                                 str(cell->center()[1]) + ", " +
                                  str(cell->center()[2]) +
                                  "); reduce 'Thickness' or 'Top thickening'.");
           tria.copy_triangulation(extruded);
@@ -343,8 +351,7 @@ namespace fdas
       else
         {
           (void)tria;
-          throw InputError("Solid/Geometry",
-                           "the geometry 'bell' is 3D only.");
+          throw InputError("Solid/Geometry", "the geometry 'bell' is 3D only.");
         }
     }
 
@@ -357,9 +364,9 @@ namespace fdas
         {
           using namespace dealii;
           // Initial guess: the exact inverse for points on the outer surface.
-          const double xi[3] = {(X[0] - center[0]) / R1,
-                                (X[1] - center[1]) / R2,
-                                (X[2] - center[2]) / R3};
+          const double xi[3]  = {(X[0] - center[0]) / R1,
+                                 (X[1] - center[1]) / R2,
+                                 (X[2] - center[2]) / R3};
           const double theta0 = std::atan2(std::hypot(xi[0], xi[2]), xi[1]);
           const double phi0   = std::atan2(xi[2], xi[0]);
           Tensor<1, 3> w;
@@ -370,8 +377,8 @@ namespace fdas
           const auto residual = [&](const Tensor<1, 3> &w) {
             return map_uvq(w[0], w[1], w[2]) - X;
           };
-          const double scale = std::max({R1, R2, R3});
-          Tensor<1, 3> F     = residual(w);
+          const double scale     = std::max({R1, R2, R3});
+          Tensor<1, 3> F         = residual(w);
           bool         converged = false;
           for (unsigned int it = 0; it < 50 && !converged; ++it)
             {
@@ -425,18 +432,18 @@ namespace fdas
           b.zeta             = w[2] * t;
           b.thickness        = t;
 
-          const double sc = sinc(theta), ct = std::cos(theta);
+          const double   sc = sinc(theta), ct = std::cos(theta);
           Tensor<1, dim> n;
-          n[0] = sc * w[0] / R1;
-          n[1] = ct / R2;
-          n[2] = sc * w[1] / R3;
+          n[0]     = sc * w[0] / R1;
+          n[1]     = ct / R2;
+          n[2]     = sc * w[1] / R3;
           b.normal = n / n.norm();
           if (theta > 1e-12)
             {
               Tensor<1, dim> tg;
-              tg[0] = R1 * ct * std::cos(phi);
-              tg[1] = -R2 * std::sin(theta);
-              tg[2] = R3 * ct * std::sin(phi);
+              tg[0]     = R1 * ct * std::cos(phi);
+              tg[1]     = -R2 * std::sin(theta);
+              tg[2]     = R3 * ct * std::sin(phi);
               b.tangent = tg / tg.norm();
             }
           else

@@ -17,21 +17,23 @@ namespace fdas
     Box<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
       using namespace dealii;
-      prm.declare_entry("Origin",
-                        zero_list(dim),
-                        Patterns::List(Patterns::Double(), 2, 3),
-                        "The corner (x0, y0[, z0]) with the smallest coordinates; "
-                        "exactly dim comma-separated values (2 in 2D, 3 in 3D).");
+      prm.declare_entry(
+        "Origin",
+        zero_list(dim),
+        Patterns::List(Patterns::Double(), 2, 3),
+        "The corner (x0, y0[, z0]) with the smallest coordinates; "
+        "exactly dim comma-separated values (2 in 2D, 3 in 3D).");
       prm.declare_entry("Length",
                         "1",
                         Patterns::Double(0),
                         "Length L of the body along x (> 0). Boundary id 0 is "
                         "the face x = x0 (head), 1 the face x = x0 + L.");
-      prm.declare_entry("Thickness",
-                        "0.03",
-                        Patterns::Double(0),
-                        "Thickness h along y (> 0). Boundary id 2 is the bottom "
-                        "y = y0, 3 the top y = y0 + h.");
+      prm.declare_entry(
+        "Thickness",
+        "0.03",
+        Patterns::Double(0),
+        "Thickness h along y (> 0). Boundary id 2 is the bottom "
+        "y = y0, 3 the top y = y0 + h.");
       prm.declare_entry("Width",
                         "0.25",
                         Patterns::Double(0),
@@ -60,12 +62,14 @@ namespace fdas
       thickness = prm.get_double("Thickness");
       width     = prm.get_double("Width");
       if (!(length > 0))
-        throw InputError(box_path + "Length", "must be positive; set a length > 0.");
+        throw InputError(box_path + "Length",
+                         "must be positive; set a length > 0.");
       if (!(thickness > 0))
         throw InputError(box_path + "Thickness",
                          "must be positive; set a thickness > 0.");
       if (dim == 3 && !(width > 0))
-        throw InputError(box_path + "Width", "must be positive; set a width > 0.");
+        throw InputError(box_path + "Width",
+                         "must be positive; set a width > 0.");
       n_length    = prm.get_integer("Cells along length");
       n_thickness = prm.get_integer("Cells across thickness");
       n_width     = prm.get_integer("Cells across width");
@@ -122,8 +126,9 @@ namespace fdas
   } // namespace Geometry
 } // namespace fdas
 
-FDAS_REGISTER_GEOMETRY(fdas::Geometry::Box,
-                       "box",
-                       "A rectangular beam (2D) or plate (3D) [x0,x0+L]x[y0,y0+h]"
-                       "(x[z0,z0+W]) with a uniform mesh; boundary ids 0/1 = x "
-                       "min/max, 2/3 = y min/max, 4/5 = z min/max.")
+FDAS_REGISTER_GEOMETRY(
+  fdas::Geometry::Box,
+  "box",
+  "A rectangular beam (2D) or plate (3D) [x0,x0+L]x[y0,y0+h]"
+  "(x[z0,z0+W]) with a uniform mesh; boundary ids 0/1 = x "
+  "min/max, 2/3 = y min/max, 4/5 = z min/max.")

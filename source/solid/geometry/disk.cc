@@ -22,23 +22,25 @@ namespace fdas
     Disk<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
       using namespace dealii;
-      prm.declare_entry("Center",
-                        zero_list(dim),
-                        Patterns::List(Patterns::Double(), 2, 3),
-                        "Centre of the disk's mid-surface (3 values). The disk "
-                        "occupies distance <= R from this point in the x-z plane "
-                        "and |y - y_c| <= h/2.");
+      prm.declare_entry(
+        "Center",
+        zero_list(dim),
+        Patterns::List(Patterns::Double(), 2, 3),
+        "Centre of the disk's mid-surface (3 values). The disk "
+        "occupies distance <= R from this point in the x-z plane "
+        "and |y - y_c| <= h/2.");
       prm.declare_entry("Radius",
                         "0.5",
                         Patterns::Double(0),
                         "Radius R of the disk (> 0). The rim (boundary id 0) "
                         "is a polygon with 4 * 2^(Global refinements) sides "
                         "inscribed in the circle.");
-      prm.declare_entry("Thickness",
-                        "0.03",
-                        Patterns::Double(0),
-                        "Thickness h along y (> 0). Boundary id 2 is the bottom "
-                        "face y = y_c - h/2, 3 the top face y = y_c + h/2.");
+      prm.declare_entry(
+        "Thickness",
+        "0.03",
+        Patterns::Double(0),
+        "Thickness h along y (> 0). Boundary id 2 is the bottom "
+        "face y = y_c - h/2, 3 the top face y = y_c + h/2.");
       prm.declare_entry("Global refinements",
                         "3",
                         Patterns::Integer(0, 10),
@@ -133,10 +135,10 @@ namespace fdas
         {
           const dealii::Tensor<1, dim> d = X - center;
           const double                 r = std::hypot(d[0], d[2]);
-          b.s         = r;
-          b.length    = radius;
-          b.zeta      = d[1] + 0.5 * thickness;
-          b.thickness = thickness;
+          b.s                            = r;
+          b.length                       = radius;
+          b.zeta                         = d[1] + 0.5 * thickness;
+          b.thickness                    = thickness;
           // At the centre the radial direction is undefined: use e_x.
           if (r > 1e-12 * radius)
             {
@@ -170,8 +172,9 @@ namespace fdas
   } // namespace Geometry
 } // namespace fdas
 
-FDAS_REGISTER_GEOMETRY(fdas::Geometry::Disk,
-                       "disk",
-                       "A circular plate (3D only) of radius R in the x-z plane "
-                       "and thickness h along y; boundary ids 0 = rim, "
-                       "2 = bottom, 3 = top.")
+FDAS_REGISTER_GEOMETRY(
+  fdas::Geometry::Disk,
+  "disk",
+  "A circular plate (3D only) of radius R in the x-z plane "
+  "and thickness h along y; boundary ids 0 = rim, "
+  "2 = bottom, 3 = top.")

@@ -21,15 +21,16 @@ namespace fdas
     MeshFile<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
       using namespace dealii;
-      prm.declare_entry("File name",
-                        "",
-                        Patterns::FileName(),
-                        "A gmsh .msh file (ASCII format 2.2 or 4.1) with "
-                        "quadrilaterals (2D) or hexahedra (3D); a relative path "
-                        "is resolved against the current directory. Boundary "
-                        "ids are the physical tags of the boundary lines (2D) or "
-                        "surfaces (3D); the body coordinates use the bounding "
-                        "box (length along x, thickness along y).");
+      prm.declare_entry(
+        "File name",
+        "",
+        Patterns::FileName(),
+        "A gmsh .msh file (ASCII format 2.2 or 4.1) with "
+        "quadrilaterals (2D) or hexahedra (3D); a relative path "
+        "is resolved against the current directory. Boundary "
+        "ids are the physical tags of the boundary lines (2D) or "
+        "surfaces (3D); the body coordinates use the bounding "
+        "box (length along x, thickness along y).");
       prm.declare_entry("Scale",
                         "1",
                         Patterns::Double(0),
@@ -76,11 +77,11 @@ namespace fdas
         }
       catch (const std::exception &e)
         {
-          throw InputError(param,
-                           "cannot read '" + file_name +
-                             "' as a gmsh mesh of dimension " +
-                             std::to_string(dim) + " (" + e.what() +
-                             "); export it as ASCII .msh 2.2 with quads/hexes.");
+          throw InputError(
+            param,
+            "cannot read '" + file_name + "' as a gmsh mesh of dimension " +
+              std::to_string(dim) + " (" + e.what() +
+              "); export it as ASCII .msh 2.2 with quads/hexes.");
         }
       if (scale != 1)
         dealii::GridTools::scale(scale, tria);

@@ -29,7 +29,8 @@ namespace fdas
     class Bell : public Interface<dim>
     {
     public:
-      /// Declares centre, semi-axes, opening angle, thickness profile, resolution.
+      /// Declares centre, semi-axes, opening angle, thickness profile,
+      /// resolution.
       static void
       declare_parameters(dealii::ParameterHandler &prm);
 
@@ -73,7 +74,8 @@ namespace fdas
       local_thickness(const double theta, const double phi) const;
 
     private:
-      /// The map from (u, v) = theta (cos phi, sin phi) and q, smooth at the apex.
+      /// The map from (u, v) = theta (cos phi, sin phi) and q, smooth at the
+      /// apex.
       dealii::Point<dim>
       map_uvq(const double u, const double v, const double q) const;
 
@@ -83,13 +85,13 @@ namespace fdas
 
       dealii::Point<dim> center;
       double             R1 = 0.5, R2 = 0.25, R3 = 0.5;
-      double             opening_angle      = M_PI / 2; // radians
+      double             opening_angle           = M_PI / 2; // radians
       double             axisymmetric_rim_length = -1; // cached if R1 == R3
-      double             thickness          = 0.03;
-      double             top_thickening     = 0;
-      double             thickened_fraction = 0.5;
-      unsigned int       n_refinements      = 3;
-      unsigned int       n_layers           = 2;
+      double             thickness               = 0.03;
+      double             top_thickening          = 0;
+      double             thickened_fraction      = 0.5;
+      unsigned int       n_refinements           = 3;
+      unsigned int       n_layers                = 2;
     };
   } // namespace Geometry
 } // namespace fdas

@@ -40,10 +40,10 @@ namespace fdas
 
     private:
       dealii::Point<dim> origin;
-      double             length    = 1;
-      double             thickness = 0.03;
-      double             width     = 0.25;
-      unsigned int       n_length  = 160;
+      double             length      = 1;
+      double             thickness   = 0.03;
+      double             width       = 0.25;
+      unsigned int       n_length    = 160;
       unsigned int       n_thickness = 8;
       unsigned int       n_width     = 1;
     };

@@ -20,7 +20,8 @@ namespace fdas
     class Disk : public Interface<dim>
     {
     public:
-      /// Declares Center, Radius, Thickness, Global refinements, Cells across thickness.
+      /// Declares Center, Radius, Thickness, Global refinements, Cells across
+      /// thickness.
       static void
       declare_parameters(dealii::ParameterHandler &prm);
 

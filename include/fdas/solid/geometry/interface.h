@@ -4,6 +4,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
+
 #include <deal.II/grid/tria.h>
 
 #include <fdas/core/plugin_registry.h>
@@ -21,17 +22,22 @@ namespace fdas
     template <int dim>
     struct BodyCoordinates
     {
-      /// Coordinate along the body (arc length from the head, or radius for a disk).
+      /// Coordinate along the body (arc length from the head, or radius for a
+      /// disk).
       double s = 0;
       /// Total length of the body along s.
       double length = 1;
-      /// Distance from the bottom (2D beam, plate, disk) or inner (bell) surface.
+      /// Distance from the bottom (2D beam, plate, disk) or inner (bell)
+      /// surface.
       double zeta = 0;
-      /// Local thickness, so that h - zeta is the distance from the top / outer surface.
+      /// Local thickness, so that h - zeta is the distance from the top / outer
+      /// surface.
       double thickness = 1;
-      /// Unit vector along s (x for a beam, radial or meridional for disk and bell).
+      /// Unit vector along s (x for a beam, radial or meridional for disk and
+      /// bell).
       dealii::Tensor<1, dim> tangent;
-      /// Unit vector across the thickness, from the bottom / inner surface outwards.
+      /// Unit vector across the thickness, from the bottom / inner surface
+      /// outwards.
       dealii::Tensor<1, dim> normal;
     };
 
@@ -67,6 +73,9 @@ namespace fdas
 
 /// Registers a geometry class template for dim = 2 and 3.
 #define FDAS_REGISTER_GEOMETRY(classname, name, description) \
-  FDAS_REGISTER_PLUGIN(::fdas::Geometry::Interface, classname, name, description)
+  FDAS_REGISTER_PLUGIN(::fdas::Geometry::Interface,          \
+                       classname,                            \
+                       name,                                 \
+                       description)
 
 #endif
