@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "input_error_checks.h"
 #include "tests.h"
 
 namespace
@@ -60,22 +61,11 @@ end
                      const std::string &prm_text,
                      const std::string &must_contain)
   {
-    std::filesystem::remove_all("fluid-bad-input-output");
-    const std::string file = "fluid_bad_input_case.prm";
-    std::ofstream(file) << prm_text;
-    std::ostringstream out, err;
-    const int          code    = fdas::run_command_line({file}, out, err);
-    const std::string  message = err.str();
-    const auto n_lines = std::count(message.begin(), message.end(), '\n');
-    dealii::deallog << name << ": exit " << code << ", " << n_lines
-                    << " line(s): " << message;
-    check(code == 1, name + ": exit code 1", std::to_string(code));
-    check(n_lines == 1, name + ": one line", message);
-    check(message.find(must_contain) != std::string::npos,
-          name + ": message names '" + must_contain + "'",
-          message);
-    check(!std::filesystem::exists("fluid-bad-input-output"),
-          name + ": no output written");
+    ::expect_input_error(name,
+                         prm_text,
+                         must_contain,
+                         "fluid-bad-input-output",
+                         "fluid_bad_input_case.prm");
   }
 } // namespace
 

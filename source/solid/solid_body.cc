@@ -994,6 +994,33 @@ namespace fdas
     }
 
     template <int dim>
+    Tensor<2, dim>
+    SolidBody<dim>::first_piola_stress(
+      const Tensor<2, dim>                    &F,
+      const Actuation::ActiveStrainValue<dim> &fa,
+      const types::material_id                 id) const
+    {
+      // Both parts at the same point: for output and diagnostics, not for
+      // the (selectively integrated) residual.
+      MaterialModel::Response<dim> distortional, volumetric;
+      material->evaluate(F,
+                         fa.Fa_inverse,
+                         fa.det_Fa,
+                         id,
+                         MaterialModel::EnergyPart::distortional,
+                         false,
+                         distortional);
+      material->evaluate(F,
+                         fa.Fa_inverse,
+                         fa.det_Fa,
+                         id,
+                         MaterialModel::EnergyPart::volumetric,
+                         false,
+                         volumetric);
+      return distortional.P + volumetric.P;
+    }
+
+    template <int dim>
     Diagnostics
     SolidBody<dim>::compute_diagnostics(const double t,
                                         const bool   with_stress) const
@@ -1015,14 +1042,13 @@ namespace fdas
                                 update_JxW_values | update_quadrature_points);
       const FEValuesExtractors::Vector disp(0);
       std::vector<Tensor<2, dim>>      grads(quadrature.size());
-      std::vector<Tensor<1, dim>>  uq(quadrature.size()), vq(quadrature.size());
-      const unsigned int           n_q = quadrature.size();
-      Diagnostics                  d;
-      std::vector<double>          com(dim, 0.), vcom(dim, 0.);
-      double                       min_J = std::numeric_limits<double>::max();
-      MaterialModel::Response<dim> r_dist, r_vol;
-      std::vector<double>          stress_integral(dim * dim, 0.);
-      double                       current_volume = 0;
+      std::vector<Tensor<1, dim>> uq(quadrature.size()), vq(quadrature.size());
+      const unsigned int          n_q = quadrature.size();
+      Diagnostics                 d;
+      std::vector<double>         com(dim, 0.), vcom(dim, 0.);
+      double                      min_J = std::numeric_limits<double>::max();
+      std::vector<double>         stress_integral(dim * dim, 0.);
+      double                      current_volume = 0;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -1045,22 +1071,9 @@ namespace fdas
                   (transpose(Fe) * Fe - unit_symmetric_tensor<dim>()).norm());
                 if (with_stress && determinant(F) > 0)
                   {
-                    material->evaluate(F,
-                                       fa.Fa_inverse,
-                                       fa.det_Fa,
-                                       cell->material_id(),
-                                       MaterialModel::EnergyPart::distortional,
-                                       false,
-                                       r_dist);
-                    material->evaluate(F,
-                                       fa.Fa_inverse,
-                                       fa.det_Fa,
-                                       cell->material_id(),
-                                       MaterialModel::EnergyPart::volumetric,
-                                       false,
-                                       r_vol);
-                    const Tensor<2, dim> P = r_dist.P + r_vol.P;
-                    d.max_stress           = std::max(d.max_stress, P.norm());
+                    const Tensor<2, dim> P =
+                      first_piola_stress(F, fa, cell->material_id());
+                    d.max_stress = std::max(d.max_stress, P.norm());
                     // Volume average over the current configuration: sigma J =
                     // P F^T.
                     const Tensor<2, dim> tau = P * transpose(F);
@@ -1203,7 +1216,6 @@ namespace fdas
       FEValues<dim>     fe_center(mapping, fe, center, update_gradients);
       const FEValuesExtractors::Vector disp(0);
       std::vector<Tensor<2, dim>>      grads(1);
-      MaterialModel::Response<dim>     r_dist, r_vol;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -1218,23 +1230,10 @@ namespace fdas
             stretch[i]        = fa.stretch;
             if (determinant(F) > 0)
               {
-                material->evaluate(F,
-                                   fa.Fa_inverse,
-                                   fa.det_Fa,
-                                   cell->material_id(),
-                                   MaterialModel::EnergyPart::distortional,
-                                   false,
-                                   r_dist);
-                material->evaluate(F,
-                                   fa.Fa_inverse,
-                                   fa.det_Fa,
-                                   cell->material_id(),
-                                   MaterialModel::EnergyPart::volumetric,
-                                   false,
-                                   r_vol);
+                const Tensor<2, dim> P =
+                  first_piola_stress(F, fa, cell->material_id());
                 // First invariant of the Cauchy stress, sigma = P F^T / J.
-                stress_invariant[i] =
-                  trace((r_dist.P + r_vol.P) * transpose(F)) / determinant(F);
+                stress_invariant[i] = trace(P * transpose(F)) / determinant(F);
               }
             material_ids[i] = cell->material_id();
             subdomain[i]    = triangulation.locally_owned_subdomain();

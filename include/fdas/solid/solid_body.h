@@ -162,6 +162,12 @@ namespace fdas
       void
       update_active_strain(const double t);
 
+      /// First Piola stress of both energy parts at one point.
+      dealii::Tensor<2, dim>
+      first_piola_stress(const dealii::Tensor<2, dim>            &F,
+                         const Actuation::ActiveStrainValue<dim> &fa,
+                         const dealii::types::material_id         id) const;
+
       /// One step; on failure retried as two half steps, up to the limit.
       void
       advance_with_halving(const unsigned int step,
