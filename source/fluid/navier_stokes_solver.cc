@@ -2,6 +2,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <fdas/core/input_error.h>
+#include <fdas/fluid/index_range.h>
 #include <fdas/fluid/navier_stokes_solver.h>
 
 #include <algorithm>
@@ -15,29 +16,6 @@ namespace fdas
   {
     namespace
     {
-      // Calls f(l) for every logical multi-index in [lo, hi), x fastest.
-      template <int dim, typename F>
-      inline void
-      for_range(const std::array<int, dim> &lo,
-                const std::array<int, dim> &hi,
-                F                         &&f)
-      {
-        std::array<int, dim> l;
-        if constexpr (dim == 2)
-          {
-            for (l[1] = lo[1]; l[1] < hi[1]; ++l[1])
-              for (l[0] = lo[0]; l[0] < hi[0]; ++l[0])
-                f(l);
-          }
-        else
-          {
-            for (l[2] = lo[2]; l[2] < hi[2]; ++l[2])
-              for (l[1] = lo[1]; l[1] < hi[1]; ++l[1])
-                for (l[0] = lo[0]; l[0] < hi[0]; ++l[0])
-                  f(l);
-          }
-      }
-
       // Calls f(l, count) for every row along x of [lo, hi): l is the row's
       // first index; every lattice has stride 1 along x, so the row is
       // contiguous.
@@ -78,7 +56,7 @@ namespace fdas
         lo[d]            = 0;
         hi[d]            = 1;
         std::size_t line = 0;
-        for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) {
+        for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
           f(line++, L.index(l), l);
         });
       }
@@ -735,9 +713,12 @@ namespace fdas
         {
           Component &C = comp[c];
           std::fill(C.u.begin(), C.u.end(), 0.0);
-          for_range<dim>(C.begin, C.end, [&](const std::array<int, dim> &l) {
-            C.u[C.lat.index(l)] = u0.value(C.lat.position(l), c);
-          });
+          for_each_index<dim>(C.begin,
+                              C.end,
+                              [&](const std::array<int, dim> &l) {
+                                C.u[C.lat.index(l)] =
+                                  u0.value(C.lat.position(l), c);
+                              });
           C.conv_old.clear();
         }
       update_ghosts();
@@ -750,7 +731,7 @@ namespace fdas
       const dealii::Function<dim> &p0)
     {
       const std::array<int, dim> lo = cells_begin(), hi = cells_end();
-      for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) {
+      for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
         p[plat.index(l)] = p0.value(plat.position(l));
       });
       fill_pressure_ghosts(p);
@@ -808,7 +789,7 @@ namespace fdas
       const double               ih   = 1.0 / the_grid.h();
       double                     dmax = 0, umax = 0;
       const std::array<int, dim> lo = cells_begin(), hi = cells_end();
-      for_range<dim>(lo, hi, [&](const std::array<int, dim> &l) {
+      for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
         double s = 0;
         for (unsigned int c = 0; c < dim; ++c)
           {

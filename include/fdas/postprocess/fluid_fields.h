@@ -1,6 +1,7 @@
 #ifndef fdas_postprocess_fluid_fields_h
 #define fdas_postprocess_fluid_fields_h
 
+#include <fdas/fluid/index_range.h>
 #include <fdas/fluid/navier_stokes_solver.h>
 
 #include <array>
@@ -9,28 +10,7 @@ namespace fdas
 {
   namespace Postprocess
   {
-    /// Calls f(l) for every logical index in [lo, hi) (x fastest).
-    template <int dim, typename F>
-    inline void
-    for_each_index(const std::array<int, dim> &lo,
-                   const std::array<int, dim> &hi,
-                   F                         &&f)
-    {
-      std::array<int, dim> l;
-      if constexpr (dim == 2)
-        {
-          for (l[1] = lo[1]; l[1] < hi[1]; ++l[1])
-            for (l[0] = lo[0]; l[0] < hi[0]; ++l[0])
-              f(l);
-        }
-      else
-        {
-          for (l[2] = lo[2]; l[2] < hi[2]; ++l[2])
-            for (l[1] = lo[1]; l[1] < hi[1]; ++l[1])
-              for (l[0] = lo[0]; l[0] < hi[0]; ++l[0])
-                f(l);
-        }
-    }
+    using Fluid::for_each_index;
 
     /// This rank's unknowns of velocity component @p c.
     template <int dim>
