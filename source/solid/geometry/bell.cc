@@ -8,6 +8,7 @@
 
 #include <fdas/core/parameter_lists.h>
 #include <fdas/solid/geometry/bell.h>
+#include <fdas/solid/geometry/extruded_disk.h>
 
 #include <cmath>
 #include <iomanip>
@@ -284,48 +285,32 @@ namespace fdas
       if constexpr (dim == 3)
         {
           using namespace dealii;
-          Triangulation<2> ball;
-          GridGenerator::hyper_ball(ball, Point<2>(), 1.);
-          ball.refine_global(n_refinements);
-          Triangulation<2> flat;
-          GridGenerator::flatten_triangulation(ball, flat);
           Triangulation<3> extruded;
-          GridGenerator::extrude_triangulation(flat,
-                                               n_layers + 1,
-                                               1.,
-                                               extruded);
-          for (const auto &cell : extruded.active_cell_iterators())
-            for (const auto &face : cell->face_iterators())
-              if (face->at_boundary())
-                {
-                  const double z = face->center()[2];
-                  face->set_boundary_id(std::abs(z) < 1e-10      ? 2 :
-                                        std::abs(z - 1.) < 1e-10 ? 3 :
-                                                                   0);
-                }
-          extruded.set_all_manifold_ids(numbers::flat_manifold_id);
+          create_extruded_disk(1., n_refinements, n_layers, 1., extruded);
 
           // The inner surface folds where the thickness reaches the radius
           // of curvature (cells then overlap without being inverted).
-          for (const auto &p : flat.get_vertices())
-            {
-              const double u = opening_angle * p[0], v = -opening_angle * p[1];
-              const double t =
-                local_thickness(std::hypot(u, v), std::atan2(v, u));
-              const double kappa = max_curvature(u, v);
-              if (!(t * kappa < 1))
-                throw InputError(
-                  bell_path + "Thickness",
-                  "the local wall thickness " + str(t) +
-                    " reaches the radius of curvature " + str(1. / kappa) +
-                    " of the ellipsoid at the outer-surface point (" +
-                    str(map_uvq(u, v, 1.)[0]) + ", " +
-                    str(map_uvq(u, v, 1.)[1]) + ", " +
-                    str(map_uvq(u, v, 1.)[2]) + ")" +
-                    ", so the inner surface would fold over itself; reduce "
-                    "'Thickness' or 'Top thickening', or make the bell less "
-                    "curved there.");
-            }
+          for (const auto &p : extruded.get_vertices())
+            if (std::abs(p[2]) < 1e-10)
+              {
+                const double u = opening_angle * p[0],
+                             v = -opening_angle * p[1];
+                const double t =
+                  local_thickness(std::hypot(u, v), std::atan2(v, u));
+                const double kappa = max_curvature(u, v);
+                if (!(t * kappa < 1))
+                  throw InputError(
+                    bell_path + "Thickness",
+                    "the local wall thickness " + str(t) +
+                      " reaches the radius of curvature " + str(1. / kappa) +
+                      " of the ellipsoid at the outer-surface point (" +
+                      str(map_uvq(u, v, 1.)[0]) + ", " +
+                      str(map_uvq(u, v, 1.)[1]) + ", " +
+                      str(map_uvq(u, v, 1.)[2]) + ")" +
+                      ", so the inner surface would fold over itself; reduce "
+                      "'Thickness' or 'Top thickening', or make the bell less "
+                      "curved there.");
+              }
 
           // The disk point (a, b) lies at (a, -b) in the x-z plane: with
           // q = c along +y this keeps the cells positively oriented (as in

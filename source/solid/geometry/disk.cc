@@ -5,6 +5,7 @@
 
 #include <fdas/core/parameter_lists.h>
 #include <fdas/solid/geometry/disk.h>
+#include <fdas/solid/geometry/extruded_disk.h>
 
 #include <cmath>
 
@@ -79,33 +80,9 @@ namespace fdas
       if constexpr (dim == 3)
         {
           using namespace dealii;
-          // Refine in 2D with the ball's manifolds so that the rim vertices
-          // land on the circle, then flatten to one level for p4est.
-          Triangulation<2> ball;
-          GridGenerator::hyper_ball(ball, Point<2>(), radius);
-          ball.refine_global(n_refinements);
-          Triangulation<2> flat;
-          GridGenerator::flatten_triangulation(ball, flat);
-
           Triangulation<3> extruded;
-          GridGenerator::extrude_triangulation(flat,
-                                               n_layers + 1,
-                                               thickness,
-                                               extruded);
-          // Ids from the face position (not from extrude's "next free id").
-          for (const auto &cell : extruded.active_cell_iterators())
-            for (const auto &face : cell->face_iterators())
-              if (face->at_boundary())
-                {
-                  const double z = face->center()[2];
-                  if (std::abs(z) < 1e-10 * thickness)
-                    face->set_boundary_id(2);
-                  else if (std::abs(z - thickness) < 1e-10 * thickness)
-                    face->set_boundary_id(3);
-                  else
-                    face->set_boundary_id(0);
-                }
-          extruded.set_all_manifold_ids(numbers::flat_manifold_id);
+          create_extruded_disk(
+            radius, n_refinements, n_layers, thickness, extruded);
 
           // (a, b, c) -> (a, c - h/2, -b): a proper rotation (keeps cell
           // orientation), disk in x-z, thickness along y.
