@@ -120,6 +120,13 @@ main(int argc, char **argv)
       "  set Center = 1, 1\n  set Radius = 0.3\n end\n subsection Body 2\n"
       "  set Center = 3, 1\n  set Radius = 0.3\n end\nend\n",
     "Rigid bodies/Body 2/Name");
+  expect_input_error(
+    "missing body mesh file",
+    base +
+      "subsection Rigid bodies\n set Number of bodies = 1\n subsection Body 1\n"
+      "  set Shape = mesh file\n  subsection Mesh file\n"
+      "   set File name = no_such_body.msh\n  end\n end\nend\n",
+    "Rigid bodies/Body 1/Mesh file/File name");
   std::filesystem::remove("fluid_bad_input_case.prm");
   return n_failed_checks() != 0;
 }

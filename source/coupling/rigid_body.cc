@@ -74,17 +74,22 @@ namespace fdas
       prm.declare_entry(
         "Shape",
         "disk",
-        Patterns::Selection("disk|box"),
+        Patterns::Selection("disk|box|mesh file"),
         "disk: a circle (2D) or a cylinder along z (3D; length 'Length') "
         "around 'Center' with radius 'Radius', meshed by "
         "GridGenerator::hyper_ball and refined; box: the box between 'Lower "
-        "corner' and 'Upper corner', subdivided.");
+        "corner' and 'Upper corner', subdivided; mesh file: the gmsh mesh of "
+        "subsection 'Mesh file' (quadrilaterals / hexahedra), refined globally "
+        "(straight edges) until its cells are at most 'Marker spacing' h.");
+      prm.enter_subsection("Mesh file");
+      Geometry::MeshFile<dim>::declare_parameters(prm);
+      prm.leave_subsection();
       prm.declare_entry(
         "Center",
         dim == 2 ? "0, 0" : "0, 0, 0",
         Patterns::Anything(),
         "Centre of a disk / cylinder; the point about which the torque is reported "
-        "(for a box too).");
+        "(for a box or a mesh file too).");
       prm.declare_entry("Radius",
                         "0.5",
                         Patterns::Double(0),
@@ -164,9 +169,16 @@ namespace fdas
             "'");
       shape      = prm.get("Shape");
       quadrature = prm.get("Quadrature");
-      center     = parse_point<dim>(prm.get("Center"), path + "/Center");
-      radius     = prm.get_double("Radius");
-      length     = prm.get_double("Length");
+      if (shape == "mesh file")
+        {
+          prm.enter_subsection("Mesh file");
+          mesh_file.set_parameter_path(path + "/Mesh file");
+          mesh_file.parse_parameters(prm); // reads the file: errors now
+          prm.leave_subsection();
+        }
+      center = parse_point<dim>(prm.get("Center"), path + "/Center");
+      radius = prm.get_double("Radius");
+      length = prm.get_double("Length");
       lower = parse_point<dim>(prm.get("Lower corner"), path + "/Lower corner");
       upper = parse_point<dim>(prm.get("Upper corner"), path + "/Upper corner");
       spacing            = prm.get_double("Marker spacing");
@@ -231,6 +243,10 @@ namespace fdas
         for (unsigned int d = 0; d < dim; ++d)
           if (!(hi_eff[d] > lo_eff[d]))
             throw InputError(path + "/Retraction", "retracts the whole box");
+      if (shape == "mesh file" && retraction > 0)
+        throw InputError(path + "/Retraction",
+                         "is implemented for the disk and box shapes only; "
+                         "set it to 0 for a mesh file (or shrink the mesh).");
 
       Triangulation<dim> tria;
       if (shape == "disk")
@@ -257,6 +273,12 @@ namespace fdas
               shift[2] = center[2] - 0.5 * length;
               GridTools::shift(shift, tria);
             }
+        }
+      else if (shape == "mesh file")
+        {
+          mesh_file.create_coarse_mesh(tria);
+          while (cell_size(tria) > target)
+            tria.refine_global(1);
         }
       else
         {
@@ -344,7 +366,9 @@ namespace fdas
               xmax = std::max(xmax, x[a]);
             }
           const std::string what =
-            (shape == "disk" ? path + "/Center" : path + "/Lower corner");
+            (shape == "disk" ? path + "/Center" :
+             shape == "box"  ? path + "/Lower corner" :
+                               path + "/Mesh file/File name");
           std::ostringstream s;
           s << std::setprecision(6);
           if (xmin < lo || xmax > hi)
@@ -448,7 +472,23 @@ namespace fdas
     {
       std::vector<std::array<double, dim>> us;
       prescribed_velocity(fluid.time(), us);
-      // The fluid step moved the frame origin: weights on the new lattices.
+      // A moving body first goes to X^{n+1}, and the slip is removed there:
+      // u^{n+1} = u_s at the body's position at t^{n+1}, and the multiplier
+      // is spread next step from the points where it was computed.
+      if (moving)
+        {
+          Tensor<1, dim> mean;
+          for (std::size_t m = 0; m < X.size(); ++m)
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                X[m][c] += dt * us[m][c];
+                mean[c] += us[m][c] * JxW[m];
+              }
+          center += dt * mean / volume();
+          prescribed_velocity(fluid.time(), us);
+        }
+      // The fluid step moved the frame origin (and a moving body its
+      // markers): weights on the new lattices.
       reinit_kernels(fluid);
 
       std::vector<double> ustar, dl(X.size());
@@ -495,19 +535,6 @@ namespace fdas
       the_torque   = -lambda_moment + (angular - angular_old) / dt;
       momentum_old = momentum;
       angular_old  = angular;
-
-      // The markers move with the prescribed velocity (and so does the centre).
-      if (moving)
-        {
-          Tensor<1, dim> mean;
-          for (std::size_t m = 0; m < X.size(); ++m)
-            for (unsigned int c = 0; c < dim; ++c)
-              {
-                X[m][c] += dt * us[m][c];
-                mean[c] += us[m][c] * JxW[m];
-              }
-          center += dt * mean / volume();
-        }
     }
 
     template class RigidBody<2>;

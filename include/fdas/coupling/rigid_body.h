@@ -8,6 +8,7 @@
 
 #include <fdas/coupling/kernel_interpolation.h>
 #include <fdas/fluid/navier_stokes_solver.h>
+#include <fdas/solid/geometry/mesh_file.h>
 
 #include <array>
 #include <memory>
@@ -47,7 +48,8 @@ namespace fdas
       parse_parameters(dealii::ParameterHandler &prm, const std::string &path);
 
       /**
-       * Builds the body mesh (cells about 'Marker spacing' times h), the
+       * Builds the body mesh (cells about 'Marker spacing' times h; a mesh file
+       * is refined globally until its cells are that small), the
        * markers and weights, checks that the kernel support of every marker
        * lies inside the grid (InputError otherwise) and computes the weights.
        */
@@ -133,13 +135,14 @@ namespace fdas
       prescribed_velocity(const double                          t,
                           std::vector<std::array<double, dim>> &us) const;
 
-      std::string        path, body_name, shape, quadrature;
-      dealii::Point<dim> center;
-      double             radius = 0.5, length = 1;
-      dealii::Point<dim> lower, upper;
-      double             spacing = 0.5, retraction = 0;
-      double             reference_velocity = 1, reference_length = 1;
-      double             the_force_scale = 1;
+      std::string             path, body_name, shape, quadrature;
+      dealii::Point<dim>      center;
+      double                  radius = 0.5, length = 1;
+      dealii::Point<dim>      lower, upper;
+      double                  spacing = 0.5, retraction = 0;
+      double                  reference_velocity = 1, reference_length = 1;
+      double                  the_force_scale = 1;
+      Geometry::MeshFile<dim> mesh_file;
       std::unique_ptr<dealii::FunctionParser<dim>> velocity_function;
       bool                                         moving   = false;
       MPI_Comm                                     mpi_comm = MPI_COMM_SELF;

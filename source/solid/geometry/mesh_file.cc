@@ -11,11 +11,6 @@ namespace fdas
 {
   namespace Geometry
   {
-    namespace
-    {
-      const std::string mesh_file_path = "Solid/Geometry/mesh file/";
-    }
-
     template <int dim>
     void
     MeshFile<dim>::declare_parameters(dealii::ParameterHandler &prm)
@@ -45,7 +40,7 @@ namespace fdas
       file_name = prm.get("File name");
       scale     = prm.get_double("Scale");
       if (!(scale > 0))
-        throw InputError(mesh_file_path + "Scale",
+        throw InputError(parameter_path + "/Scale",
                          "must be positive; use 1 to keep the file's units.");
       // Read once now: a bad file stops the run before any work, and the
       // bounding box is needed for body_coordinates().
@@ -60,7 +55,7 @@ namespace fdas
     void
     MeshFile<dim>::read(dealii::Triangulation<dim> &tria) const
     {
-      const std::string param = mesh_file_path + "File name";
+      const std::string param = parameter_path + "/File name";
       if (file_name.empty())
         throw InputError(param, "no file given; set it to a gmsh .msh file.");
       std::ifstream in(file_name);
@@ -92,6 +87,13 @@ namespace fdas
     MeshFile<dim>::create_coarse_mesh(dealii::Triangulation<dim> &tria) const
     {
       read(tria);
+    }
+
+    template <int dim>
+    void
+    MeshFile<dim>::set_parameter_path(const std::string &path)
+    {
+      parameter_path = path;
     }
 
     template <int dim>

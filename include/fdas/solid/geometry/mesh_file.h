@@ -40,11 +40,17 @@ namespace fdas
       std::string
       boundary_id_description() const override;
 
+      /// Sets the parameter path that errors name (default "Solid/Geometry/
+      /// mesh file"), for other users of this subsection (rigid bodies).
+      void
+      set_parameter_path(const std::string &path);
+
     private:
       /// Reads the file into @p tria; throws an InputError if that fails.
       void
       read(dealii::Triangulation<dim> &tria) const;
 
+      std::string parameter_path = "Solid/Geometry/mesh file";
       std::string file_name;
       double      scale = 1;
       // The bounding box, computed from the file in parse_parameters().
