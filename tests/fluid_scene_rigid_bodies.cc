@@ -198,6 +198,7 @@ subsection Rigid bodies
             std::to_string(moving[1]) + "; fixed: " + std::to_string(fixed[0]) +
             ", " + std::to_string(fixed[1]));
   }
-  std::filesystem::remove_all("rigid-bodies-test-output");
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    std::filesystem::remove_all("rigid-bodies-test-output");
   return n_failed_checks() != 0;
 }
