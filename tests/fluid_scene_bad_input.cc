@@ -2,7 +2,8 @@
 // stderr that names the parameter, and no output directory. Rigid bodies
 // outside the grid or within the kernel support of a wall, fluid and elastic
 // solid together (coupling not implemented yet), neither, contradictory time
-// steps, rigid bodies without the fluid.
+// steps, a fixed step above the CFL bound, rigid bodies without the fluid,
+// a missing body mesh file.
 #include <deal.II/base/mpi.h>
 
 #include <fdas/core/command_line.h>
@@ -120,6 +121,10 @@ main(int argc, char **argv)
       "  set Center = 1, 1\n  set Radius = 0.3\n end\n subsection Body 2\n"
       "  set Center = 3, 1\n  set Radius = 0.3\n end\nend\n",
     "Rigid bodies/Body 2/Name");
+  expect_input_error(
+    "fixed time step above the CFL bound for the initial velocity",
+    base + "subsection Fluid\n set Initial velocity = 4; 0\nend\n",
+    "parameter 'Time step'");
   expect_input_error(
     "missing body mesh file",
     base +

@@ -268,6 +268,7 @@ namespace fdas
           }
         fluid_solver->set_initial_velocity(u0);
         fluid_solver->set_initial_pressure(p0);
+        fluid_solver->check_initial_time_step(step_size, "Time step");
 
         prm.enter_subsection("Coupling");
         kernel_name = prm.get("Delta kernel");

@@ -810,13 +810,10 @@ namespace fdas
 
     template <int dim>
     double
-    NavierStokesSolver<dim>::step()
+    NavierStokesSolver<dim>::convective_speed() const
     {
-      const double h = the_grid.h(), ih = 1.0 / h, ih2 = ih * ih, nu = 1.0 / Re;
-      const dealii::Tensor<1, dim> U = frame_velocity();
-
-      // Step size and CFL from u^n.
-      double speed = 0;
+      const dealii::Tensor<1, dim> U     = frame_velocity();
+      double                       speed = 0;
       for (unsigned int c = 0; c < dim; ++c)
         {
           double           m = 0;
@@ -832,6 +829,43 @@ namespace fdas
             m = dealii::Utilities::MPI::max(m, mpi_comm);
           speed += m;
         }
+      return speed;
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::check_initial_time_step(
+      const double       dt,
+      const std::string &parameter) const
+    {
+      if (cfl_target > 0)
+        return; // the step adapts to the CFL number
+      const double speed = convective_speed();
+      const double cfl   = dt * speed / the_grid.h();
+      if (std::isfinite(speed) && cfl <= cfl_bound)
+        return;
+      std::ostringstream s;
+      s << "the initial velocity (sum of max |u - U| = " << speed
+        << ") with dt = " << dt << " and h = " << the_grid.h()
+        << " gives the CFL number " << cfl
+        << ", above the stability bound 'Fluid/Maximum CFL' = " << cfl_bound
+        << " of the Adams-Bashforth 2 convection; set it below "
+        << cfl_bound * the_grid.h() / speed
+        << " or set 'Fluid/CFL number' (e.g. 0.4) to adapt the step.";
+      throw InputError(parameter, s.str());
+    }
+
+
+    template <int dim>
+    double
+    NavierStokesSolver<dim>::step()
+    {
+      const double h = the_grid.h(), ih = 1.0 / h, ih2 = ih * ih, nu = 1.0 / Re;
+      const dealii::Tensor<1, dim> U = frame_velocity();
+
+      // Step size and CFL from u^n.
+      const double speed = convective_speed();
       if (!std::isfinite(speed))
         throw NumericalError(
           n_steps,

@@ -197,6 +197,20 @@ namespace fdas
         return cfl_last;
       }
 
+      /// sum_a max|u_a - U_a| over the grid for the current velocity (the
+      /// CFL number of a step dt is dt times this over h).
+      double
+      convective_speed() const;
+
+      /**
+       * Throws an InputError naming @p parameter if a fixed step @p dt (no
+       * 'CFL number') would exceed 'Maximum CFL' for the current (initial)
+       * velocity: caught before any work instead of at the first step.
+       */
+      void
+      check_initial_time_step(const double       dt,
+                              const std::string &parameter) const;
+
       /// Reynolds number.
       double
       reynolds_number() const
