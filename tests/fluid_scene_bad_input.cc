@@ -120,6 +120,21 @@ main(int argc, char **argv)
       "  set Center = 1, 1\n  set Radius = 0.3\n end\n subsection Body 2\n"
       "  set Center = 3, 1\n  set Radius = 0.3\n end\nend\n",
     "Rigid bodies/Body 2/Name");
+  expect_input_error(
+    "retraction not a number",
+    base +
+      "subsection Rigid bodies\n set Number of bodies = 1\n subsection Body 1\n"
+      "  set Center = 2, 1\n  set Radius = 0.4\n  set Retraction = 0.2h\n"
+      " end\nend\n",
+    "Rigid bodies/Body 1/Retraction");
+  // A box 0.3 = 2.4 h thick cannot lose 2 h on each side.
+  expect_input_error(
+    "retraction folds the body mesh",
+    base +
+      "subsection Rigid bodies\n set Number of bodies = 1\n subsection Body 1\n"
+      "  set Shape = box\n  set Lower corner = 1.5, 0.8\n"
+      "  set Upper corner = 2.5, 1.1\n  set Retraction = 2\n end\nend\n",
+    "Rigid bodies/Body 1/Retraction");
   std::filesystem::remove("fluid_bad_input_case.prm");
   return n_failed_checks() != 0;
 }

@@ -52,6 +52,32 @@ namespace fdas
         return p;
       }
 
+      // Offset (in h) of the effective no-slip surface outside the outermost
+      // markers, measured on plane Couette flow over an immersed wall 19.2 h
+      // thick with 'Marker spacing' 0.5, averaged over 8 positions of the wall
+      // relative to the grid (doc/validation_fluid.md). Columns: surface,
+      // trapezoidal, gauss.
+      double
+      calibrated_retraction(const std::string &kernel,
+                            const std::string &quadrature)
+      {
+        const std::map<std::string, std::array<double, 3>> table = {
+          {"linear hat", {{0.16, 0.25, 0.15}}},
+          {"smoothed 2-point", {{0.22, 0.32, 0.21}}},
+          {"Peskin 4-point", {{0.35, 0.58, 0.48}}}};
+        const auto it = table.find(kernel);
+        if (it == table.end())
+          throw InputError("Coupling/Delta kernel",
+                           "no calibrated 'Retraction' for the kernel '" +
+                             kernel +
+                             "': set 'Retraction' of the rigid bodies to a "
+                             "number (calibrate it on immersed-wall Couette "
+                             "flow, tests/fluid_scene_couette_wall.prm)");
+        return it->second[quadrature == "surface"     ? 0 :
+                          quadrature == "trapezoidal" ? 1 :
+                                                        2];
+      }
+
       // Largest edge-like size of the cells of a mesh.
       template <int dim>
       double
@@ -110,19 +136,43 @@ namespace fdas
         "(the disk mesh is refined globally until it is reached).");
       prm.declare_entry(
         "Retraction",
-        "0",
-        Patterns::Double(0, 2),
-        "Move the body's surface inwards by this many grid spacings h before "
-        "placing the markers (radius R - r h; a box shrinks by r h on every side). "
-        "The delta kernel smears the forcing about half its support beyond the "
-        "outermost markers; retraction (Breugem 2012 uses 0.3 h) compensates the "
-        "resulting thicker effective body. 0: markers up to the true surface.");
+        "calibrated",
+        Patterns::Anything(),
+        "A number r in [0, 2], or 'calibrated'. Moves the body's surface "
+        "inwards by r h (h: the fluid grid spacing) before placing the markers: "
+        "every boundary vertex of the body mesh moves along its inward normal "
+        "(at a corner so that every adjacent face moves by r h) and the interior "
+        "vertices follow by a Laplace (harmonic) extension of that displacement, "
+        "so this works for any body mesh. Faces on a periodic face of the fluid "
+        "grid are cuts, not surfaces, and do not move. Why: the delta kernel "
+        "smears the forcing beyond the markers, so the no-slip surface that the "
+        "fluid sees lies outside them by a fixed fraction of h (a first-order "
+        "error in h of every force). 'calibrated' uses the offset measured on "
+        "plane Couette flow over an immersed wall 19 h thick ('Marker spacing' "
+        "0.5; doc/validation_fluid.md, test fluid_scene_couette_wall): surface "
+        "markers 0.16 (linear hat), 0.22 (smoothed 2-point), 0.35 (Peskin "
+        "4-point); trapezoidal 0.25, 0.32, 0.58; gauss 0.15, 0.21, 0.48. 0: "
+        "markers on the true surface.");
+      prm.declare_entry(
+        "Forcing iterations",
+        "1",
+        Patterns::Integer(1, 50),
+        "Direct-forcing corrections per time step (multi-direct forcing, Luo et "
+        "al. 2007): each interpolates the corrected velocity again and adds "
+        "(u_s - u(X))/dt to the multiplier. 1 is DESIGN.md step 3; more drive "
+        "the slip of the current step towards zero (the accumulated multiplier "
+        "already removes it in steady flow).");
       prm.declare_entry(
         "Quadrature",
-        "trapezoidal",
-        Patterns::Selection("trapezoidal|gauss"),
+        "surface",
+        Patterns::Selection("trapezoidal|gauss|surface"),
         "Markers: trapezoidal = the mesh vertices with lumped weights (the "
-        "paper's choice), gauss = the 2^dim Gauss points of every cell; weights JxW.");
+        "paper's choice), gauss = the 2^dim Gauss points of every cell; weights "
+        "JxW. surface = one layer on the body surface (Uhlmann 2005): the "
+        "centres of the boundary faces of the body mesh, weight = face measure "
+        "times h (faces on a periodic face of the grid are skipped); the fluid "
+        "inside is left free and the force's inertia term uses the body "
+        "volume.");
       prm.declare_entry(
         "Velocity",
         dim == 2 ? "0; 0" : "0; 0; 0",
@@ -169,8 +219,29 @@ namespace fdas
       length     = prm.get_double("Length");
       lower = parse_point<dim>(prm.get("Lower corner"), path + "/Lower corner");
       upper = parse_point<dim>(prm.get("Upper corner"), path + "/Upper corner");
-      spacing            = prm.get_double("Marker spacing");
-      retraction         = prm.get_double("Retraction");
+      spacing         = prm.get_double("Marker spacing");
+      retraction_text = prm.get("Retraction");
+      if (retraction_text != "calibrated")
+        {
+          try
+            {
+              std::size_t end = 0;
+              retraction      = std::stod(retraction_text, &end);
+              if (end != retraction_text.size())
+                throw std::invalid_argument("trailing characters");
+            }
+          catch (...)
+            {
+              throw InputError(path + "/Retraction",
+                               "must be a number or 'calibrated', got '" +
+                                 retraction_text + "'");
+            }
+          if (!(retraction >= 0 && retraction <= 2))
+            throw InputError(path + "/Retraction",
+                             "must lie in [0, 2] (grid spacings), got '" +
+                               retraction_text + "'");
+        }
+      forcing_iterations = prm.get_integer("Forcing iterations");
       reference_velocity = prm.get_double("Reference velocity");
       reference_length   = prm.get_double("Reference length");
       the_force_scale    = prm.get_double("Force scale");
@@ -217,27 +288,15 @@ namespace fdas
       kernel              = kernel_name;
       const double h      = fluid.grid().h();
       const double target = spacing * h;
-      const double r_eff  = radius - retraction * h;
-      Point<dim>   lo_eff = lower, hi_eff = upper;
-      for (unsigned int d = 0; d < dim; ++d)
-        {
-          lo_eff[d] += retraction * h;
-          hi_eff[d] -= retraction * h;
-        }
-      if (shape == "disk" && !(r_eff > 0))
-        throw InputError(path + "/Retraction",
-                         "retracts the whole disk (R - r h <= 0)");
-      if (shape == "box")
-        for (unsigned int d = 0; d < dim; ++d)
-          if (!(hi_eff[d] > lo_eff[d]))
-            throw InputError(path + "/Retraction", "retracts the whole box");
+      if (retraction_text == "calibrated")
+        retraction = calibrated_retraction(kernel, quadrature);
 
       Triangulation<dim> tria;
       if (shape == "disk")
         {
           if constexpr (dim == 2)
             {
-              GridGenerator::hyper_ball(tria, center, r_eff);
+              GridGenerator::hyper_ball(tria, center, radius);
               while (cell_size(tria) > target)
                 tria.refine_global(1);
             }
@@ -246,7 +305,7 @@ namespace fdas
               Triangulation<2> disk, flat;
               GridGenerator::hyper_ball(disk,
                                         Point<2>(center[0], center[1]),
-                                        r_eff);
+                                        radius);
               while (cell_size(disk) > target)
                 disk.refine_global(1);
               GridGenerator::flatten_triangulation(disk, flat);
@@ -263,17 +322,34 @@ namespace fdas
           std::vector<unsigned int> rep(dim);
           for (unsigned int d = 0; d < dim; ++d)
             rep[d] =
-              std::max(1u,
-                       unsigned(std::ceil((hi_eff[d] - lo_eff[d]) / target)));
-          GridGenerator::subdivided_hyper_rectangle(tria, rep, lo_eff, hi_eff);
+              std::max(1u, unsigned(std::ceil((upper[d] - lower[d]) / target)));
+          GridGenerator::subdivided_hyper_rectangle(tria, rep, lower, upper);
         }
+      if (retraction > 0)
+        retract_surface(tria, retraction * h, fluid);
 
       // Markers and weights.
       X.clear();
       JxW.clear();
       const FE_Q<dim>      fe(1);
       const MappingQ1<dim> mapping;
-      if (quadrature == "gauss")
+      if (quadrature == "surface")
+        {
+          for (const auto &cell : tria.active_cell_iterators())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary())
+                {
+                  const auto              face = cell->face(f);
+                  std::vector<Point<dim>> v;
+                  for (const unsigned int i : face->vertex_indices())
+                    v.push_back(face->vertex(i));
+                  if (on_periodic_face(v, fluid))
+                    continue;
+                  X.push_back(face->center());
+                  JxW.push_back(face->measure() * h);
+                }
+        }
+      else if (quadrature == "gauss")
         {
           const QGauss<dim> q(2);
           FEValues<dim>     fev(mapping,
@@ -324,6 +400,53 @@ namespace fdas
                 }
             }
         }
+
+      body_volume       = GridTools::volume(tria, mapping);
+      double weight_sum = 0;
+      for (const double w : JxW)
+        weight_sum += w;
+      inertia_scale = body_volume / weight_sum;
+
+      // A body through a periodic face (e.g. a channel wall): wrap the
+      // markers into the box and merge the images that then coincide.
+      {
+        const double eps = 1e-8 * h;
+        for (unsigned int a = 0; a < dim; ++a)
+          if (fluid.boundary_type(2 * a) == Fluid::BoundaryType::periodic)
+            {
+              const double lo = fluid.grid().origin()[a],
+                           hi = lo + fluid.grid().length(a);
+              std::vector<std::size_t> seam;
+              for (std::size_t m = 0; m < X.size(); ++m)
+                if (std::abs(X[m][a] - lo) < eps)
+                  seam.push_back(m);
+              std::vector<bool> drop(X.size(), false);
+              for (std::size_t m = 0; m < X.size(); ++m)
+                if (std::abs(X[m][a] - hi) < eps)
+                  {
+                    Point<dim> image = X[m];
+                    image[a]         = lo;
+                    for (const std::size_t k : seam)
+                      if (X[k].distance(image) < eps)
+                        {
+                          JxW[k] += JxW[m];
+                          drop[m] = true;
+                          break;
+                        }
+                    if (!drop[m])
+                      X[m] = image;
+                  }
+              std::size_t n = 0;
+              for (std::size_t m = 0; m < X.size(); ++m)
+                if (!drop[m])
+                  {
+                    X[n]     = X[m];
+                    JxW[n++] = JxW[m];
+                  }
+              X.resize(n);
+              JxW.resize(n);
+            }
+      }
 
       // Every marker's kernel support inside the grid (non-periodic axes),
       // every marker inside the box (periodic axes).
@@ -377,6 +500,108 @@ namespace fdas
 
 
     template <int dim>
+    bool
+    RigidBody<dim>::on_periodic_face(
+      const std::vector<Point<dim>>        &points,
+      const Fluid::NavierStokesSolver<dim> &fluid) const
+    {
+      const double eps = 1e-8 * fluid.grid().h();
+      for (unsigned int a = 0; a < dim; ++a)
+        if (fluid.boundary_type(2 * a) == Fluid::BoundaryType::periodic)
+          for (const double plane :
+               {fluid.grid().origin()[a],
+                fluid.grid().origin()[a] + fluid.grid().length(a)})
+            {
+              bool all = true;
+              for (const auto &x : points)
+                all = all && std::abs(x[a] - plane) < eps;
+              if (all)
+                return true;
+            }
+      return false;
+    }
+
+
+    template <int dim>
+    void
+    RigidBody<dim>::retract_surface(
+      Triangulation<dim>                   &tria,
+      const double                          d,
+      const Fluid::NavierStokesSolver<dim> &fluid) const
+    {
+      // Outward unit normals of the boundary faces at each boundary vertex
+      // (faces on a periodic face of the grid are cuts, not surfaces).
+      std::map<unsigned int, std::vector<Tensor<1, dim>>> normals;
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            {
+              const auto              face = cell->face(f);
+              std::vector<Point<dim>> v;
+              for (const unsigned int i : face->vertex_indices())
+                v.push_back(face->vertex(i));
+              if (on_periodic_face(v, fluid))
+                continue;
+              Tensor<1, dim> n;
+              if constexpr (dim == 2)
+                {
+                  n[0] = v[1][1] - v[0][1];
+                  n[1] = v[0][0] - v[1][0];
+                }
+              else
+                n = cross_product_3d(v[3] - v[0], v[2] - v[1]);
+              if (n * (face->center() - cell->center()) < 0)
+                n = -n;
+              n /= n.norm();
+              for (const unsigned int i : face->vertex_indices())
+                normals[face->vertex_index(i)].push_back(n);
+            }
+
+      // Move each boundary vertex by d along the mean normal, scaled so that
+      // the mean normal distance to its faces is d (at a right-angled corner
+      // every face moves by d); the interior follows harmonically.
+      std::map<unsigned int, Point<dim>> new_points;
+      for (const auto &[vertex, ns] : normals)
+        {
+          Tensor<1, dim> nv;
+          for (const auto &n : ns)
+            nv += n;
+          if (!(nv.norm() > 1e-6 * ns.size()))
+            throw InputError(path + "/Retraction",
+                             "the body mesh has a vertex whose surface normals "
+                             "cancel (a zero-thickness part): set 0");
+          nv /= nv.norm();
+          double c = 0;
+          for (const auto &n : ns)
+            c += nv * n;
+          c /= ns.size();
+          new_points[vertex] = tria.get_vertices()[vertex] - (d / c) * nv;
+        }
+      GridTools::laplace_transform(new_points, tria);
+
+      // Every cell keeps a positive Jacobian (the mesh did not fold over).
+      const FE_Q<dim>       fe(1);
+      const MappingQ1<dim>  mapping;
+      const QTrapezoid<dim> q;
+      FEValues<dim>         fev(mapping, fe, q, update_jacobians);
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          fev.reinit(cell);
+          for (unsigned int i = 0; i < q.size(); ++i)
+            if (!(fev.jacobian(i).determinant() > 0))
+              {
+                std::ostringstream s;
+                s << "moving the surface of body '" << body_name
+                  << "' inwards by " << d << " (" << retraction
+                  << " h) inverts its mesh: the body is thinner than twice "
+                     "that somewhere; lower 'Retraction'";
+                throw InputError(path + "/Retraction", s.str());
+              }
+        }
+    }
+
+
+    template <int dim>
     void
     RigidBody<dim>::reinit_kernels(const Fluid::NavierStokesSolver<dim> &fluid)
     {
@@ -389,10 +614,7 @@ namespace fdas
     double
     RigidBody<dim>::volume() const
     {
-      double v = 0;
-      for (const double w : JxW)
-        v += w;
-      return v;
+      return body_volume;
     }
 
 
@@ -406,6 +628,8 @@ namespace fdas
         << volume();
       if (retraction > 0)
         s << " (surface retracted by " << retraction << " h)";
+      if (forcing_iterations > 1)
+        s << ", " << forcing_iterations << " forcing iterations";
       s << (moving ? ", prescribed motion" : ", fixed");
       return s.str();
     }
@@ -457,18 +681,23 @@ namespace fdas
       Tensor<1, 3>   lambda_moment, angular;
       for (unsigned int c = 0; c < dim; ++c)
         {
-          interp[c].interpolate(fluid.velocity(c), ustar);
-          for (std::size_t m = 0; m < X.size(); ++m)
+          auto               &u = fluid.velocity(c);
+          std::vector<double> du(u.size());
+          for (unsigned int it = 0; it < forcing_iterations; ++it)
             {
-              dl[m] = (us[m][c] - ustar[m]) / dt;
-              lambda[c][m] += dl[m];
-              last_slip = std::max(last_slip, std::abs(dl[m]) * dt);
+              interp[c].interpolate(u, ustar);
+              for (std::size_t m = 0; m < X.size(); ++m)
+                {
+                  dl[m] = (us[m][c] - ustar[m]) / dt;
+                  lambda[c][m] += dl[m];
+                  if (it == 0)
+                    last_slip = std::max(last_slip, std::abs(dl[m]) * dt);
+                }
+              std::fill(du.begin(), du.end(), 0.0);
+              interp[c].spread(dl, JxW, du);
+              for (std::size_t i = 0; i < u.size(); ++i)
+                u[i] += dt * du[i];
             }
-          std::vector<double> du(fluid.velocity(c).size(), 0.0);
-          interp[c].spread(dl, JxW, du);
-          auto &u = fluid.velocity(c);
-          for (std::size_t i = 0; i < u.size(); ++i)
-            u[i] += dt * du[i];
         }
 
       for (std::size_t m = 0; m < X.size(); ++m)
@@ -480,10 +709,10 @@ namespace fdas
               l[c] = lambda[c][m];
               v[c] = us[m][c];
               lambda_sum[c] += lambda[c][m] * JxW[m];
-              momentum[c] += us[m][c] * JxW[m];
+              momentum[c] += us[m][c] * JxW[m] * inertia_scale;
             }
           lambda_moment += cross_product_3d(r, l) * JxW[m];
-          angular += cross_product_3d(r, v) * JxW[m];
+          angular += cross_product_3d(r, v) * JxW[m] * inertia_scale;
         }
       if (!have_momentum)
         {
@@ -506,7 +735,7 @@ namespace fdas
                 X[m][c] += dt * us[m][c];
                 mean[c] += us[m][c] * JxW[m];
               }
-          center += dt * mean / volume();
+          center += dt * mean * inertia_scale / volume();
         }
     }
 

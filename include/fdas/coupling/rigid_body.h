@@ -6,6 +6,8 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
+#include <deal.II/grid/tria.h>
+
 #include <fdas/coupling/kernel_interpolation.h>
 #include <fdas/fluid/navier_stokes_solver.h>
 
@@ -21,17 +23,21 @@ namespace fdas
     /**
      * A rigid body with prescribed velocity in the fluid, enforced by direct
      * forcing (DESIGN.md, "One time step", step 3):
-     *   - markers X_m: the quadrature points of a rule on a deal.II mesh of
-     *     the body (trapezoidal: the vertices with lumped weights; Gauss),
-     *     weights JxW_m;
+     *   - markers X_m: points of a deal.II mesh of the body, its surface first
+     *     moved inwards by 'Retraction' h (any mesh: boundary vertices along
+     *     the inward normal, interior by a harmonic extension); surface (the
+     *     boundary-face centres, weight = face measure x h; the default),
+     *     trapezoidal (the vertices with lumped weights) or Gauss, weights
+     * JxW_m;
      *   - before the fluid predictor, lambda^n is spread into the body force;
      *   - after it, delta_lambda = (u_s - u*(X))/dt, lambda += delta_lambda,
-     *     u^{n+1} = u* + dt spread(delta_lambda).
+     *     u^{n+1} = u* + dt spread(delta_lambda) ('Forcing iterations' times).
      * Hydrodynamic force on the body (the fluid's force on it, nondimensional,
      * density 1):
-     *   F = -sum_m lambda_m JxW_m + d/dt sum_m u_s(X_m) JxW_m,
-     * the discrete form of F = -int_B lambda dV + d/dt int_B u dV; the torque
-     * about 'Center' likewise with (X - c) x . (in 2D the z component).
+     *   F = -sum_m lambda_m JxW_m + d/dt (V / sum_m JxW_m) sum_m u_s(X_m)
+     * JxW_m, the discrete form of F = -int_B lambda dV + d/dt int_B u dV (V:
+     * volume of the body mesh); the torque about 'Center' likewise with (X - c)
+     * x . (in 2D the z component).
      */
     template <int dim>
     class RigidBody
@@ -112,7 +118,8 @@ namespace fdas
       {
         return JxW;
       }
-      /// Volume of the body (sum of the weights).
+      /// Volume of the body mesh (after retraction); the sum of the weights
+      /// for volume markers.
       double
       volume() const;
       /// One line describing the body.
@@ -129,15 +136,26 @@ namespace fdas
     private:
       void
       reinit_kernels(const Fluid::NavierStokesSolver<dim> &fluid);
+      /// Moves the surface of @p tria inwards by @p d (see 'Retraction').
+      void
+      retract_surface(dealii::Triangulation<dim>           &tria,
+                      const double                          d,
+                      const Fluid::NavierStokesSolver<dim> &fluid) const;
+      /// Whether all @p points lie on one periodic face of the fluid grid.
+      bool
+      on_periodic_face(const std::vector<dealii::Point<dim>> &points,
+                       const Fluid::NavierStokesSolver<dim>  &fluid) const;
       void
       prescribed_velocity(const double                          t,
                           std::vector<std::array<double, dim>> &us) const;
 
-      std::string        path, body_name, shape, quadrature;
+      std::string        path, body_name, shape, quadrature, retraction_text;
       dealii::Point<dim> center;
       double             radius = 0.5, length = 1;
       dealii::Point<dim> lower, upper;
       double             spacing = 0.5, retraction = 0;
+      unsigned int       forcing_iterations = 1;
+      double             body_volume = 0, inertia_scale = 1;
       double             reference_velocity = 1, reference_length = 1;
       double             the_force_scale = 1;
       std::unique_ptr<dealii::FunctionParser<dim>> velocity_function;
