@@ -11,12 +11,12 @@
 // 3. A disk moving with u_s = (-1, 0) through fluid at rest, computed in a
 // frame
 //    moving with the disk (markers fixed relative to the grid), against a fixed
-//    disk in a uniform stream (1, 0) (periodic box). The two discrete problems
+//    disk in a uniform stream (1, 0) (periodic box, Re 0.5, the fluid inside
+//    the disk starting at the disk's velocity). The two discrete problems
 //    differ only by U (div u) in the divergence-form convection (the corrected
-//    velocity is not solenoidal near the markers): measured 1.1 % in c_D at
-//    D/h = 16; checked to 2 %. Markers moving the wrong way or not at all, or
-//    kernels not re-weighted on the moved lattice, put the disk elsewhere
-//    relative to the fluid.
+//    velocity is not solenoidal near the markers): measured 1.5e-4 in c_D,
+//    checked to 1e-3. Removing the slip at X^n instead of X^(n+1) gives 1.4e-3;
+//    markers moving the wrong way give 70 % (at Re 20).
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
@@ -163,7 +163,7 @@ subsection Output
   set Verbosity = quiet
 end
 subsection Fluid
-  set Reynolds number = 20
+  set Reynolds number = 0.5
   set FFTW planning   = estimate
   set CFL number      = 0.4
   subsection Grid
@@ -184,13 +184,17 @@ subsection Rigid bodies
     set Center = 2, 2
     set Radius = 0.5
 )";
-    const auto        fixed    = force_after_run<2>(
-      periodic + " set Initial velocity = 1; 0\nend\n" + disk + " end\nend\n");
-    const auto moving =
-      force_after_run<2>(periodic + " set Frame velocity = -1; 0\nend\n" +
-                         disk + "    set Velocity = -1; 0\n end\nend\n");
+    // The fluid inside the disk starts with the disk's velocity.
+    const std::string inside = "if((x-2)^2 + (y-2)^2 < 0.25, ";
+    const auto        fixed =
+      force_after_run<2>(periodic + " set Initial velocity = " + inside +
+                         "0, 1); 0\nend\n" + disk + " end\nend\n");
+    const auto moving = force_after_run<2>(
+      periodic +
+      " set Frame velocity = -1; 0\n set Initial velocity = " + inside +
+      "-1, 0); 0\nend\n" + disk + "    set Velocity = -1; 0\n end\nend\n");
     dealii::deallog << "fixed disk in a stream: c_D " << fixed[0] << std::endl;
-    check(relative_difference(moving[0], fixed[0]) < 0.02 &&
+    check(relative_difference(moving[0], fixed[0]) < 1e-3 &&
             std::abs(moving[1] - fixed[1]) < 1e-9 * std::abs(fixed[0]),
           "disk moving through fluid at rest (co-moving frame) feels the "
           "force of a fixed disk in a stream",
