@@ -6,7 +6,9 @@
 #include <fdas/fluid/navier_stokes_solver.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <sstream>
 
@@ -73,6 +75,24 @@ namespace fdas
       variables(const int dim)
       {
         return dim == 2 ? "x,y,t" : "x,y,z,t";
+      }
+
+      // Wall and process CPU clocks at construction (the step's part timers).
+      struct Stamp
+      {
+        std::chrono::steady_clock::time_point wall =
+          std::chrono::steady_clock::now();
+        std::clock_t cpu = std::clock();
+      };
+
+      // Adds the time since @p a to @p part.
+      template <typename Part>
+      inline void
+      add_since(const Stamp &a, Part &part)
+      {
+        const Stamp b;
+        part.wall += std::chrono::duration<double>(b.wall - a.wall).count();
+        part.cpu += double(b.cpu - a.cpu) / CLOCKS_PER_SEC;
       }
 
     } // namespace
@@ -812,6 +832,7 @@ namespace fdas
     double
     NavierStokesSolver<dim>::step()
     {
+      const Stamp  t0;
       const double h = the_grid.h(), ih = 1.0 / h, ih2 = ih * ih, nu = 1.0 / Re;
       const dealii::Tensor<1, dim> U = frame_velocity();
 
@@ -940,6 +961,8 @@ namespace fdas
             });
         }
 
+      add_since(t0, timing.explicit_terms);
+
       // Move the frame, then the boundary data at t^{n+1}.
       the_grid.move_origin(U, dt);
       std::array<bool, dim> periodic;
@@ -991,7 +1014,9 @@ namespace fdas
                                  buf[qq] += alpha * coef * w[line] * ih2;
                                });
               }
+          const Stamp ts;
           C.solver.solve(1.0, alpha);
+          add_since(ts, timing.viscous_solves);
           std::size_t q = 0;
           for_rows<dim>(C.begin,
                         C.end,
@@ -1008,6 +1033,8 @@ namespace fdas
         }
 
       // Projection: div grad phi = div u* / dt, exactly the discrete operators.
+      const Stamp tp;
+      Stamp       tq;
       {
         const std::array<int, dim> lo = cells_begin(), hi = cells_end();
         double                    *buf = poisson.data();
@@ -1034,8 +1061,12 @@ namespace fdas
                             br[i] = dr[i] / dt;
                           }
                       });
+        add_since(tp, timing.projection);
+        const Stamp ts;
         poisson.solve(0.0, -1.0);
-        q = 0;
+        add_since(ts, timing.pressure_solve);
+        tq = Stamp();
+        q  = 0;
         for_rows<dim>(lo,
                       hi,
                       [&](const std::array<int, dim> &l, const int count) {
@@ -1076,6 +1107,9 @@ namespace fdas
 
       if (the_grid.n_ranks() > 1)
         finite = dealii::Utilities::MPI::min(finite ? 1 : 0, mpi_comm) == 1;
+      add_since(tq, timing.projection);
+      add_since(t0, timing.total);
+      ++timing.n_steps;
       t += dt;
       ++n_steps;
       dt_old  = dt;
@@ -1087,6 +1121,25 @@ namespace fdas
           "the velocity is not finite (NaN or Inf). Reduce 'Time step' or "
           "'CFL number', refine the grid, or check the body force.");
       return dt;
+    }
+
+
+    template <int dim>
+    std::size_t
+    NavierStokesSolver<dim>::memory_consumption() const
+    {
+      std::size_t n = p.capacity() + phi.capacity() + div.capacity();
+      for (const Component &C : comp)
+        {
+          n += C.u.capacity() + C.conv.capacity() + C.conv_old.capacity() +
+               C.force.capacity();
+          for (const auto &w : C.wall)
+            n += w.capacity();
+        }
+      std::size_t bytes = n * sizeof(double) + poisson.memory_consumption();
+      for (const Component &C : comp)
+        bytes += C.solver.memory_consumption();
+      return bytes;
     }
 
     template class NavierStokesSolver<2>;

@@ -2,6 +2,7 @@
 
 #include <fdas/fluid/separable_solver.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -505,44 +506,127 @@ namespace fdas
           stride[2]                     = std::size_t(n[0]) * n[1];
           std::array<unsigned int, 3> m = n;
           m[t]                          = 1;
-          for (unsigned int k = 0; k < m[2]; ++k)
-            for (unsigned int j = 0; j < m[1]; ++j)
-              for (unsigned int i = 0; i < m[0]; ++i)
-                {
-                  const std::array<unsigned int, 3> l{{i, j, k}};
-                  double                            shift = 0;
-                  for (unsigned int d = 0; d < dim; ++d)
-                    if (d != t)
-                      shift += lam[d][l[d]];
-                  const std::size_t base =
-                    i * stride[0] + j * stride[1] + k * stride[2];
-                  const std::size_t  s  = stride[t];
-                  const unsigned int nt = op.n;
-                  // Forward sweep.
-                  double diag0 = a - b * (shift + op.diag[0]);
-                  thomas_c[0]  = (nt > 1 ? -b * op.upper[0] / diag0 : 0.0);
-                  thomas_d[0]  = buffer[base] * scale / diag0;
-                  for (unsigned int q = 1; q < nt; ++q)
+          if (t == 0)
+            {
+              for (unsigned int k = 0; k < m[2]; ++k)
+                for (unsigned int j = 0; j < m[1]; ++j)
+                  thomas(buffer + j * stride[1] + k * stride[2],
+                         1,
+                         op,
+                         a,
+                         b,
+                         lam[1][j] + lam[2][k],
+                         scale,
+                         thomas_c,
+                         thomas_d);
+            }
+          else
+            {
+              // Lines along y or z: sweep a block of neighbouring lines
+              // (contiguous along x) together, so that every access is
+              // contiguous instead of one cache line per value. Each line's
+              // arithmetic is the one of thomas().
+              constexpr unsigned int W  = 64;
+              const std::size_t      s  = stride[t];
+              const unsigned int     nt = op.n;
+              thomas_c.resize(std::size_t(nt) * W);
+              thomas_d.resize(std::size_t(nt) * W);
+              double shift[W];
+              for (unsigned int k = 0; k < m[2]; ++k)
+                for (unsigned int j = 0; j < m[1]; ++j)
+                  for (unsigned int i0 = 0; i0 < n[0]; i0 += W)
                     {
-                      const double lo = -b * op.lower[q];
-                      const double den =
-                        a - b * (shift + op.diag[q]) - lo * thomas_c[q - 1];
-                      thomas_c[q] = (q + 1 < nt ? -b * op.upper[q] / den : 0.0);
-                      thomas_d[q] =
-                        (buffer[base + q * s] * scale - lo * thomas_d[q - 1]) /
-                        den;
+                      const unsigned int w = std::min(W, n[0] - i0);
+                      const std::array<unsigned int, 3> l{{i0, j, k}};
+                      // Eigenvalue of the axis that is neither x nor t.
+                      double other = 0;
+                      for (unsigned int d = 1; d < dim; ++d)
+                        if (d != t)
+                          other += lam[d][l[d]];
+                      for (unsigned int i = 0; i < w; ++i)
+                        shift[i] = lam[0][i0 + i] + other;
+                      double *x = buffer + i0 + j * stride[1] + k * stride[2];
+                      double *c = thomas_c.data(), *dd = thomas_d.data();
+                      for (unsigned int i = 0; i < w; ++i)
+                        {
+                          const double diag0 = a - b * (shift[i] + op.diag[0]);
+                          c[i]  = (nt > 1 ? -b * op.upper[0] / diag0 : 0.0);
+                          dd[i] = x[i] * scale / diag0;
+                        }
+                      for (unsigned int q = 1; q < nt; ++q)
+                        {
+                          const double  lo = -b * op.lower[q];
+                          const double *xq = x + q * s;
+                          double       *cq = c + q * W, *dq = dd + q * W;
+                          const double *cp = cq - W, *dp = dq - W;
+                          for (unsigned int i = 0; i < w; ++i)
+                            {
+                              const double den =
+                                a - b * (shift[i] + op.diag[q]) - lo * cp[i];
+                              cq[i] =
+                                (q + 1 < nt ? -b * op.upper[q] / den : 0.0);
+                              dq[i] = (xq[i] * scale - lo * dp[i]) / den;
+                            }
+                        }
+                      for (unsigned int i = 0; i < w; ++i)
+                        x[(nt - 1) * s + i] = dd[(nt - 1) * W + i];
+                      for (int q = int(nt) - 2; q >= 0; --q)
+                        for (unsigned int i = 0; i < w; ++i)
+                          x[q * s + i] =
+                            dd[q * W + i] - c[q * W + i] * x[(q + 1) * s + i];
                     }
-                  // Back substitution.
-                  buffer[base + (nt - 1) * s] = thomas_d[nt - 1];
-                  for (int q = int(nt) - 2; q >= 0; --q)
-                    buffer[base + q * s] =
-                      thomas_d[q] - thomas_c[q] * buffer[base + (q + 1) * s];
-                }
+            }
         }
 
       if (backward_plan)
         fftw_execute(backward_plan);
     }
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::transforms_only()
+    {
+      if (n_ranks == 1)
+        {
+          if (forward_plan)
+            fftw_execute(forward_plan);
+          if (backward_plan)
+            fftw_execute(backward_plan);
+          return;
+        }
+      // The same sequence as solve_distributed().
+      if (forward_plan)
+        fftw_execute(forward_plan);
+      transpose_to_columns();
+      if (column_forward)
+        fftw_execute(column_forward);
+      if (tridiagonal_axis >= 0 && tridiagonal_axis < dim - 1)
+        {
+          transpose_to_slabs();
+          transpose_to_columns();
+        }
+      if (column_backward)
+        fftw_execute(column_backward);
+      transpose_to_slabs();
+      if (backward_plan)
+        fftw_execute(backward_plan);
+    }
+
+
+    template <int dim>
+    std::size_t
+    SeparableSolver<dim>::memory_consumption() const
+    {
+      std::size_t n = (buffer ? n_total : 0) + pack.capacity() +
+                      thomas_c.capacity() + thomas_d.capacity();
+      if (columns)
+        n += std::max<std::size_t>(col_size[rank] * ops[dim - 1].n, 1);
+      for (const AxisOperator &op : ops)
+        n += op.eigenvalues.capacity() + op.lower.capacity() +
+             op.diag.capacity() + op.upper.capacity();
+      return n * sizeof(double);
+    }
+
 
     AxisDiscretization
     second_difference(const unsigned int n,

@@ -211,6 +211,63 @@ namespace fdas
         return face_type[f];
       }
 
+      /// Wall and CPU time (s, CPU of the whole process) of the parts of
+      /// step(), summed over the steps since construction or
+      /// reset_step_timing().
+      struct StepTiming
+      {
+        /// Wall and CPU seconds of one part.
+        struct Part
+        {
+          double wall = 0, cpu = 0;
+        };
+        /// CFL check, convection (AB2), explicit viscous half, pressure
+        /// gradient, force: the predictor right-hand sides.
+        Part explicit_terms;
+        /// The dim Crank-Nicolson solves (SeparableSolver::solve).
+        Part viscous_solves;
+        /// The pressure Poisson solve (SeparableSolver::solve).
+        Part pressure_solve;
+        /// Divergence, pressure update and velocity correction with their
+        /// ghost fills.
+        Part projection;
+        /// The whole step (the rest: frame move, wall values, boundary terms,
+        /// copies and ghost fills of the viscous step).
+        Part total;
+        /// Number of steps timed.
+        unsigned int n_steps = 0;
+      };
+
+      /// The accumulated part timings of step().
+      const StepTiming &
+      step_timing() const
+      {
+        return timing;
+      }
+
+      /// Sets the part timings to zero.
+      void
+      reset_step_timing()
+      {
+        timing = StepTiming();
+      }
+
+      /**
+       * The direct solver of the viscous step of component @p c, or of the
+       * pressure for @p c == dim. For benchmarks (its transforms alone): its
+       * data() is refilled by every step, so using it between steps does not
+       * change the results.
+       */
+      SeparableSolver<dim> &
+      separable_solver(const unsigned int c)
+      {
+        return c < dim ? comp[c].solver : poisson;
+      }
+
+      /// Bytes held by the fields and the direct solvers on this rank.
+      std::size_t
+      memory_consumption() const;
+
     private:
       /// How the ghost values of a component are made on one side of one axis.
       enum class Closure
@@ -283,6 +340,7 @@ namespace fdas
 
       double       t = 0, dt_last = 0, dt_old = 0, cfl_last = 0;
       unsigned int n_steps = 0;
+      StepTiming   timing;
     };
   } // namespace Fluid
 } // namespace fdas

@@ -143,6 +143,18 @@ namespace fdas
       void
       solve(const double a, const double b);
 
+      /**
+       * The transforms (and, in parallel, the transposes) of one solve()
+       * without its diagonal scaling or tridiagonal solves: the bare FFTW cost
+       * of a solve, for benchmarks. Leaves data() scaled, not solved.
+       */
+      void
+      transforms_only();
+
+      /// Bytes held by the buffers of this solver (not counting FFTW's plans).
+      std::size_t
+      memory_consumption() const;
+
     private:
       void
       free();
