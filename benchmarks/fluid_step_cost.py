@@ -33,7 +33,7 @@ def run(ranks, args):
                        env=env, cwd=SCRATCH)
     if p.returncode != 0:
         raise RuntimeError("fluid_step_cost failed:\n" + p.stdout[-3000:])
-    return "command: %s\n%s" % (" ".join(cmd), p.stdout)
+    return "command: %s\n%s" % (" ".join(cmd).replace(ROOT + "/", ""), p.stdout)
 
 
 def parse(text):
@@ -191,19 +191,25 @@ def render(rows, commands):
                  "1-rank sweep. On this 2-core machine the two ranks share the cores with the "
                  "other jobs, so the wall-time speed-up is not a clean measure; the CPU speed-up "
                  "is 1-rank CPU time / the largest per-rank CPU time (Open MPI busy-waits, so "
-                 "time spent waiting for the other rank is counted as CPU time).\n")
+                 "time spent waiting for the other rank is counted as CPU time). *expl* is "
+                 "the predictor right-hand sides (local work, one reduction), *solves* the "
+                 "viscous and pressure solves (transforms, all-to-all transposes, waiting).\n")
         L.append("| dim | case | grid | step 1 rank [ms] | step 2 ranks [ms] | **speed-up (CPU)** "
-                 "| speed-up (wall) | FFT+transposes 1 / 2 ranks [ms] | step/FFT 2 ranks | "
-                 "mem 2 ranks [B/cell] |")
-        L.append("|---|---|---|---|---|---|---|---|---|---|")
+                 "| speed-up (wall) | expl 1 / 2 ranks [ms] | solves 1 / 2 ranks [ms] | "
+                 "FFT+transposes 1 / 2 ranks [ms] | step/FFT 2 ranks | mem 2 ranks [B/cell] |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
         for r in par:
             one = [q for q in serial if q["grid"] == r["grid"] and q["case"] == r["case"]]
             if not one:
                 continue
             o = one[0]
-            L.append("| %d | %s | %s | %s | %s | **%.2f** | %.2f | %s / %s | %.2f | %.0f |" % (
+            def solves(q):
+                return q["viscous_ms"] + q["pressure_ms"]
+            L.append("| %d | %s | %s | %s | %s | **%.2f** | %.2f | %s / %s | %s / %s | %s / %s "
+                     "| %.2f | %.0f |" % (
                 r["dim"], r["case"], r["grid"], fmt(o["cpu_step_ms"]), fmt(r["cpu_step_ms"]),
                 o["cpu_step_ms"] / r["cpu_step_ms"], o["wall_step_ms"] / r["wall_step_ms"],
+                fmt(o["explicit_ms"]), fmt(r["explicit_ms"]), fmt(solves(o)), fmt(solves(r)),
                 fmt(o["cpu_fft_ms"]), fmt(r["cpu_fft_ms"]), r["cpu_step_ms"] / r["cpu_fft_ms"],
                 r["mem_vectors_bytes"] / r["N"]))
         L.append("")
