@@ -162,6 +162,59 @@ namespace fdas
         for (int q = int(nt) - 2; q >= 0; --q)
           x[q * s] = d[q] - c[q] * x[(q + 1) * s];
       }
+
+      // Lines per call of thomas_lines().
+      constexpr unsigned int thomas_block = 64;
+
+      // thomas() for w <= thomas_block neighbouring lines x + i, i < w, each
+      // along stride s with its own shift[i], swept together: the accesses
+      // are contiguous across the lines instead of one cache line per value.
+      // Each line's arithmetic is that of thomas().
+      inline void
+      thomas_lines(double              *x,
+                   const std::size_t    s,
+                   const unsigned int   w,
+                   const AxisOperator  &op,
+                   const double         a,
+                   const double         b,
+                   const double        *shift,
+                   const double         scale,
+                   std::vector<double> &cv,
+                   std::vector<double> &dv)
+      {
+        constexpr unsigned int W  = thomas_block;
+        const unsigned int     nt = op.n;
+        if (cv.size() < std::size_t(nt) * W)
+          {
+            cv.resize(std::size_t(nt) * W);
+            dv.resize(std::size_t(nt) * W);
+          }
+        double *c = cv.data(), *d = dv.data();
+        for (unsigned int i = 0; i < w; ++i)
+          {
+            const double diag0 = a - b * (shift[i] + op.diag[0]);
+            c[i]               = (nt > 1 ? -b * op.upper[0] / diag0 : 0.0);
+            d[i]               = x[i] * scale / diag0;
+          }
+        for (unsigned int q = 1; q < nt; ++q)
+          {
+            const double  lo = -b * op.lower[q];
+            const double *xq = x + q * s;
+            double       *cq = c + q * W, *dq = d + q * W;
+            const double *cp = cq - W, *dp = dq - W;
+            for (unsigned int i = 0; i < w; ++i)
+              {
+                const double den = a - b * (shift[i] + op.diag[q]) - lo * cp[i];
+                cq[i]            = (q + 1 < nt ? -b * op.upper[q] / den : 0.0);
+                dq[i]            = (xq[i] * scale - lo * dp[i]) / den;
+              }
+          }
+        for (unsigned int i = 0; i < w; ++i)
+          x[(nt - 1) * s + i] = d[(nt - 1) * W + i];
+        for (int q = int(nt) - 2; q >= 0; --q)
+          for (unsigned int i = 0; i < w; ++i)
+            x[q * s + i] = d[q * W + i] - c[q * W + i] * x[(q + 1) * s + i];
+      }
     } // namespace
 
 
@@ -391,26 +444,39 @@ namespace fdas
         fftw_execute(column_forward);
       if (tridiagonal_axis < 0 || tridiagonal_axis == int(L))
         {
-          for (int j = 0; j < nc; ++j)
-            {
-              const double shift = column_shift(col_begin[rank] + j, -1);
-              if (tridiagonal_axis < 0)
+          if (tridiagonal_axis < 0)
+            for (int j = 0; j < nc; ++j)
+              {
+                const double shift = column_shift(col_begin[rank] + j, -1);
                 for (std::size_t k = 0; k < n_last; ++k)
                   {
                     const double den = a - b * (shift + olast.eigenvalues[k]);
                     double      &x   = columns[j + nc * k];
                     x                = (den != 0.0 ? x * scale / den : 0.0);
                   }
-              else
-                thomas(columns + j,
-                       nc,
-                       olast,
-                       a,
-                       b,
-                       shift,
-                       scale,
-                       thomas_c,
-                       thomas_d);
+              }
+          else
+            {
+              // Neighbouring columns are neighbouring lines along the last
+              // axis.
+              constexpr unsigned int W = thomas_block;
+              double                 shift[W];
+              for (int j0 = 0; j0 < nc; j0 += W)
+                {
+                  const unsigned int w = std::min<int>(W, nc - j0);
+                  for (unsigned int i = 0; i < w; ++i)
+                    shift[i] = column_shift(col_begin[rank] + j0 + i, -1);
+                  thomas_lines(columns + j0,
+                               nc,
+                               w,
+                               olast,
+                               a,
+                               b,
+                               shift,
+                               scale,
+                               thomas_c,
+                               thomas_d);
+                }
             }
           if (column_backward)
             fftw_execute(column_backward);
@@ -425,24 +491,31 @@ namespace fdas
           std::size_t        stride = 1;
           for (unsigned int d = 0; d < t; ++d)
             stride *= ops[d].n;
-          const int rows = row_size[rank];
+          // Lines along t start at J = i + stride n_t o (i < stride): blocks
+          // of neighbours in i.
+          const int              rows  = row_size[rank];
+          const std::size_t      block = stride * ops[t].n;
+          constexpr unsigned int W     = thomas_block;
+          double                 shift[W];
           for (int k = 0; k < rows; ++k)
-            for (std::size_t J = 0; J < n_columns; ++J)
-              {
-                if ((J / stride) % ops[t].n != 0)
-                  continue; // one call per line along t
-                const double shift =
-                  column_shift(J, t) + olast.eigenvalues[row_begin[rank] + k];
-                thomas(buffer + J + n_columns * k,
-                       stride,
-                       ops[t],
-                       a,
-                       b,
-                       shift,
-                       scale,
-                       thomas_c,
-                       thomas_d);
-              }
+            for (std::size_t J0 = 0; J0 < n_columns; J0 += block)
+              for (std::size_t i0 = 0; i0 < stride; i0 += W)
+                {
+                  const unsigned int w = std::min<std::size_t>(W, stride - i0);
+                  for (unsigned int i = 0; i < w; ++i)
+                    shift[i] = column_shift(J0 + i0 + i, t) +
+                               olast.eigenvalues[row_begin[rank] + k];
+                  thomas_lines(buffer + J0 + i0 + n_columns * k,
+                               stride,
+                               w,
+                               ops[t],
+                               a,
+                               b,
+                               shift,
+                               scale,
+                               thomas_c,
+                               thomas_d);
+                }
           transpose_to_columns();
           if (column_backward)
             fftw_execute(column_backward);
@@ -522,16 +595,9 @@ namespace fdas
             }
           else
             {
-              // Lines along y or z: sweep a block of neighbouring lines
-              // (contiguous along x) together, so that every access is
-              // contiguous instead of one cache line per value. Each line's
-              // arithmetic is the one of thomas().
-              constexpr unsigned int W  = 64;
-              const std::size_t      s  = stride[t];
-              const unsigned int     nt = op.n;
-              thomas_c.resize(std::size_t(nt) * W);
-              thomas_d.resize(std::size_t(nt) * W);
-              double shift[W];
+              // Lines along y or z: blocks of neighbours along x.
+              constexpr unsigned int W = thomas_block;
+              double                 shift[W];
               for (unsigned int k = 0; k < m[2]; ++k)
                 for (unsigned int j = 0; j < m[1]; ++j)
                   for (unsigned int i0 = 0; i0 < n[0]; i0 += W)
@@ -545,35 +611,16 @@ namespace fdas
                           other += lam[d][l[d]];
                       for (unsigned int i = 0; i < w; ++i)
                         shift[i] = lam[0][i0 + i] + other;
-                      double *x = buffer + i0 + j * stride[1] + k * stride[2];
-                      double *c = thomas_c.data(), *dd = thomas_d.data();
-                      for (unsigned int i = 0; i < w; ++i)
-                        {
-                          const double diag0 = a - b * (shift[i] + op.diag[0]);
-                          c[i]  = (nt > 1 ? -b * op.upper[0] / diag0 : 0.0);
-                          dd[i] = x[i] * scale / diag0;
-                        }
-                      for (unsigned int q = 1; q < nt; ++q)
-                        {
-                          const double  lo = -b * op.lower[q];
-                          const double *xq = x + q * s;
-                          double       *cq = c + q * W, *dq = dd + q * W;
-                          const double *cp = cq - W, *dp = dq - W;
-                          for (unsigned int i = 0; i < w; ++i)
-                            {
-                              const double den =
-                                a - b * (shift[i] + op.diag[q]) - lo * cp[i];
-                              cq[i] =
-                                (q + 1 < nt ? -b * op.upper[q] / den : 0.0);
-                              dq[i] = (xq[i] * scale - lo * dp[i]) / den;
-                            }
-                        }
-                      for (unsigned int i = 0; i < w; ++i)
-                        x[(nt - 1) * s + i] = dd[(nt - 1) * W + i];
-                      for (int q = int(nt) - 2; q >= 0; --q)
-                        for (unsigned int i = 0; i < w; ++i)
-                          x[q * s + i] =
-                            dd[q * W + i] - c[q * W + i] * x[(q + 1) * s + i];
+                      thomas_lines(buffer + i0 + j * stride[1] + k * stride[2],
+                                   stride[t],
+                                   w,
+                                   op,
+                                   a,
+                                   b,
+                                   shift,
+                                   scale,
+                                   thomas_c,
+                                   thomas_d);
                     }
             }
         }
