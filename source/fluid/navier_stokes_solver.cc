@@ -162,8 +162,10 @@ namespace fdas
               Patterns::Selection("periodic|velocity|outflow"),
               "periodic: paired with the opposite face (both must be periodic). "
               "velocity: prescribed velocity 'Velocity' (no-slip wall, moving lid, "
-              "inflow). outflow: zero normal derivative of the velocity and "
-              "pressure p = 0 on the face.");
+              "inflow). outflow: convective outflow (the normal velocity on the "
+              "face is convected by the mean outflow speed U, du/dt + U du/dn = "
+              "0 in the convection term), otherwise zero normal derivative of "
+              "the velocity, and pressure p = 0 on the face.");
             prm.declare_entry(
               "Velocity",
               expression_default(dim),
@@ -856,6 +858,33 @@ namespace fdas
         }
       cfl_last = cfl;
 
+      // Convective outflow: the outward speed U_out = max(0, mean of
+      // (u - U).n) over each outflow face (doc/fluid.md, "Outflow
+      // (convective)").
+      std::array<double, 2 * dim> u_out{};
+      for (unsigned int f = 0; f < 2 * dim; ++f)
+        if (face_type[f] == BoundaryType::outflow)
+          {
+            const unsigned int   d  = f / 2;
+            const Component     &C  = comp[d];
+            const int            lf = (f % 2 == 0 ? 0 : the_grid.n_cells(d));
+            std::array<int, dim> lo = C.begin, hi = C.end;
+            lo[d]      = lf;
+            hi[d]      = lf + 1;
+            double sum = 0, count = 0;
+            if (lf >= C.begin[d] && lf < C.end[d])
+              for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
+                sum += C.u[C.lat.index(l)] - U[d];
+                count += 1;
+              });
+            if (the_grid.n_ranks() > 1)
+              {
+                sum   = dealii::Utilities::MPI::sum(sum, mpi_comm);
+                count = dealii::Utilities::MPI::sum(count, mpi_comm);
+              }
+            u_out[f] = std::max(0.0, (f % 2 == 0 ? -sum : sum) / count);
+          }
+
       const double alpha = 0.5 * nu * dt;
       const bool   first = comp[0].conv_old.empty();
       const double r     = first ? 0.0 : dt / dt_old;
@@ -921,6 +950,21 @@ namespace fdas
                         Nr[i] += (top - bot) * ih;
                         out[i] += ur[i + scd] - 2 * ur[i] + ur[i - scd];
                       }
+                  }
+              // Convective outflow: on an outflow face the convection of the
+              // normal component is U_out du/dn, one-sided from the interior
+              // (with the mirror closure alone the conservative fluxes give
+              // -U du/dn there: information would enter through the face).
+              for (unsigned int k = 0; k < 2; ++k)
+                if (face_type[2 * c + k] == BoundaryType::outflow)
+                  {
+                    const int lf = (k == 0 ? 0 : the_grid.n_cells(c));
+                    const std::ptrdiff_t in =
+                      (k == 0 ? std::ptrdiff_t(sc) : -std::ptrdiff_t(sc));
+                    const int i0 = (c == 0 ? lf - l[0] : 0),
+                              i1 = (c == 0 ? i0 + 1 : (l[c] == lf ? count : 0));
+                    for (int i = std::max(i0, 0); i < std::min(i1, count); ++i)
+                      Nr[i] = u_out[2 * c + k] * (ur[i] - ur[i + in]) * ih;
                   }
               const double *Nor = No + a0;
               const double *Fr  = F + a0;

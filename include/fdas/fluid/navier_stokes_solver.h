@@ -26,7 +26,8 @@ namespace fdas
       periodic,
       /// Prescribed velocity g(x, t) (no-slip wall, moving lid, inflow).
       velocity,
-      /// Zero normal derivative of the velocity, pressure p = 0 on the face.
+      /// Convective outflow (normal velocity convected by the mean outflow
+      /// speed), otherwise zero normal derivative; pressure p = 0 on the face.
       outflow
     };
 
