@@ -24,6 +24,15 @@ def set_entry(text, name, value):
 def run_fdas(prm_text, tag, ranks=1, extra_env=None):
     """Writes prm_text to SCRATCH/tag.prm with Output/Directory SCRATCH/tag-out,
     runs fdas, returns (wall seconds, stdout text)."""
+    wall, _, out, _ = run_fdas_timed(prm_text, tag, ranks, extra_env)
+    return wall, out
+
+
+def run_fdas_timed(prm_text, tag, ranks=1, extra_env=None, ok_codes=(0,)):
+    """As run_fdas, but returns (wall seconds, CPU seconds (user + system of the child
+    process tree), stdout text, exit code); raises unless the exit code is in ok_codes
+    (fdas: 1 input error, 2 numerical failure, 4 a 'check:' tolerance of the scene's
+    reference comparison failed, with the result lines complete)."""
     os.makedirs(SCRATCH, exist_ok=True)
     outdir = os.path.join(SCRATCH, tag + "-out")
     prm_text = set_entry(prm_text, "Directory", outdir)
@@ -38,15 +47,19 @@ def run_fdas(prm_text, tag, ranks=1, extra_env=None):
         env.update(extra_env)
     if ranks > 1:
         cmd = ["mpirun", "-np", str(ranks), "--oversubscribe"] + cmd
+    log = os.path.join(SCRATCH, tag + ".log")
     t0 = time.perf_counter()
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                       text=True, env=env, cwd=SCRATCH)
+    with open(log, "w") as f:
+        p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=env, cwd=SCRATCH)
+        _, status, usage = os.wait4(p.pid, 0)
     wall = time.perf_counter() - t0
-    with open(os.path.join(SCRATCH, tag + ".log"), "w") as f:
-        f.write(p.stdout)
-    if p.returncode != 0:
-        raise RuntimeError("fdas failed (%d) for %s:\n%s" % (p.returncode, tag, p.stdout[-3000:]))
-    return wall, p.stdout
+    p.returncode = os.waitstatus_to_exitcode(status)
+    cpu = usage.ru_utime + usage.ru_stime
+    with open(log) as f:
+        out = f.read()
+    if p.returncode not in ok_codes:
+        raise RuntimeError("fdas failed (%d) for %s:\n%s" % (p.returncode, tag, out[-3000:]))
+    return wall, cpu, out, p.returncode
 
 
 def parse_results(out):
@@ -55,7 +68,8 @@ def parse_results(out):
         m = RESULT_RE.match(line.strip())
         if m:
             name, val, ref, err = m.groups()
-            res[name] = (float(val), None if ref == "none" else float(ref), float(err))
+            res[name] = (float(val), None if ref == "none" else float(ref),
+                         None if err == "none" else float(err))
     return res
 
 
