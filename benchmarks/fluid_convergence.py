@@ -354,19 +354,24 @@ def write_doc(all_levels):
             L.append("**Not run:** %s %s (see the discussion below).\n" % (
                 c["level_kind"], ", ".join(missing)))
         if case != "tg" and len(rows) >= 3:
-            L.append("Self-convergence (reference-free) order of the three finest levels and "
-                     "the Richardson extrapolation of the two finest with that order:\n")
-            L.append("| quantity | self-convergence order | extrapolated | its rel. error |")
-            L.append("|---|---|---|---|")
+            L.append("Self-convergence (reference-free) order of the three finest levels, and "
+                     "the Richardson extrapolation of the two finest with that order and with "
+                     "order 1 (the direct forcing's expected order):\n")
+            L.append("| quantity | self-convergence order | extrapolated | its rel. error | "
+                     "extrapolated, order 1 | its rel. error |")
+            L.append("|---|---|---|---|---|---|")
             for k in keys:
                 rr = richardson(rows, k)
                 ref = rows[-1]["results"][k][1]
+                b_, c_ = rows[-2]["results"][k][0], rows[-1]["results"][k][0]
+                r1 = c_ + (c_ - b_) / (rows[-2]["h"] / rows[-1]["h"] - 1)
+                first = "%.6g | %+.2f %% |" % (r1, 100 * (r1 - ref) / ref)
                 if rr is None:
-                    L.append("| %s | %s | - | - |" % (
-                        LABELS.get(k, k), fmt_order(self_order(rows, len(rows) - 1, k))))
+                    L.append("| %s | %s | - | - | %s" % (
+                        LABELS.get(k, k), fmt_order(self_order(rows, len(rows) - 1, k)), first))
                 else:
-                    L.append("| %s | %.2f | %.6g | %+.2f %% |" % (
-                        LABELS.get(k, k), rr[1], rr[0], 100 * (rr[0] - ref) / ref))
+                    L.append("| %s | %.2f | %.6g | %+.2f %% | %s" % (
+                        LABELS.get(k, k), rr[1], rr[0], 100 * (rr[0] - ref) / ref, first))
             L.append("")
         checks = {}
         for r in rows:
