@@ -94,6 +94,11 @@ def scene_text(case, level):
         if abs(n * 2 * radius / lx - float(level)) > 1e-9:
             raise SystemExit("%s: D/h = %s gives no whole number of cells along x" %
                              (case, level))
+    for side in get_entry(base, "Box size").split(",")[1:]:
+        m = float(side) * n / lx
+        if abs(m - round(m)) > 1e-6:
+            raise SystemExit("%s: level %s gives h = %g, which does not divide the box side "
+                             "%s; choose another level" % (case, level, lx / n, side.strip()))
     txt = set_entry(base, "Cells along x", n)
     dt0 = float(get_entry(base, "Time step"))
     cfl = get_entry(base, "CFL number", "Fluid")
