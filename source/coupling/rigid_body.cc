@@ -355,14 +355,9 @@ namespace fdas
         {
           for (const auto &cell : tria.active_cell_iterators())
             for (const unsigned int f : cell->face_indices())
-              if (cell->face(f)->at_boundary())
+              if (is_surface_face(cell->face(f), fluid))
                 {
-                  const auto              face = cell->face(f);
-                  std::vector<Point<dim>> v;
-                  for (const unsigned int i : face->vertex_indices())
-                    v.push_back(face->vertex(i));
-                  if (on_periodic_face(v, fluid))
-                    continue;
+                  const auto face = cell->face(f);
                   X.push_back(face->center());
                   JxW.push_back(face->measure() * h);
                 }
@@ -521,10 +516,12 @@ namespace fdas
 
     template <int dim>
     bool
-    RigidBody<dim>::on_periodic_face(
-      const std::vector<Point<dim>>        &points,
-      const Fluid::NavierStokesSolver<dim> &fluid) const
+    RigidBody<dim>::is_surface_face(
+      const typename Triangulation<dim>::face_iterator &face,
+      const Fluid::NavierStokesSolver<dim>             &fluid) const
     {
+      if (!face->at_boundary())
+        return false;
       const double eps = 1e-8 * fluid.grid().h();
       for (unsigned int a = 0; a < dim; ++a)
         if (fluid.boundary_type(2 * a) == Fluid::BoundaryType::periodic)
@@ -533,12 +530,12 @@ namespace fdas
                 fluid.grid().origin()[a] + fluid.grid().length(a)})
             {
               bool all = true;
-              for (const auto &x : points)
-                all = all && std::abs(x[a] - plane) < eps;
+              for (const unsigned int i : face->vertex_indices())
+                all = all && std::abs(face->vertex(i)[a] - plane) < eps;
               if (all)
-                return true;
+                return false;
             }
-      return false;
+      return true;
     }
 
 
@@ -554,14 +551,12 @@ namespace fdas
       std::map<unsigned int, std::vector<Tensor<1, dim>>> normals;
       for (const auto &cell : tria.active_cell_iterators())
         for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary())
+          if (is_surface_face(cell->face(f), fluid))
             {
               const auto              face = cell->face(f);
               std::vector<Point<dim>> v;
               for (const unsigned int i : face->vertex_indices())
                 v.push_back(face->vertex(i));
-              if (on_periodic_face(v, fluid))
-                continue;
               Tensor<1, dim> n;
               if constexpr (dim == 2)
                 {

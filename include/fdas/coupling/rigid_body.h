@@ -143,10 +143,13 @@ namespace fdas
       retract_surface(dealii::Triangulation<dim>           &tria,
                       const double                          d,
                       const Fluid::NavierStokesSolver<dim> &fluid) const;
-      /// Whether all @p points lie on one periodic face of the fluid grid.
+      /// Whether @p face is part of the body's surface: a boundary face of the
+      /// body mesh not lying on a periodic face of the fluid grid (there the
+      /// mesh is cut, not bounded).
       bool
-      on_periodic_face(const std::vector<dealii::Point<dim>> &points,
-                       const Fluid::NavierStokesSolver<dim>  &fluid) const;
+      is_surface_face(
+        const typename dealii::Triangulation<dim>::face_iterator &face,
+        const Fluid::NavierStokesSolver<dim>                     &fluid) const;
       void
       prescribed_velocity(const double                          t,
                           std::vector<std::array<double, dim>> &us) const;
