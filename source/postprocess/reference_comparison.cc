@@ -28,7 +28,9 @@ namespace fdas
         "With a TOLERANCE the run fails (exit code 4) if the relative error "
         "(the absolute error for a zero reference) exceeds it. "
         "mean and amplitude are (max + min)/2 and (max - min)/2 over the last "
-        "full period, frequency counts upward crossings of the mean.");
+        "full period, frequency counts upward crossings of the mean; "
+        "without two such crossings they are nan, with a 'note:' line "
+        "saying why (and a TOLERANCE then fails).");
       prm.declare_entry(
         "Analysis start time",
         "0",
@@ -186,6 +188,14 @@ namespace fdas
           else
             line << "none relative_error = none";
           out << line.str() << '\n';
+          if (std::isnan(value))
+            out << "note: " << q.column << " " << q.operation
+                << " is undefined: the column has fewer than two upward "
+                   "crossings of its mid-range at t >= "
+                << start_time
+                << " (a steady or not yet periodic signal, or too few "
+                   "rows); run longer, start the analysis later "
+                   "('Analysis start time') or perturb the flow\n";
           if (q.tolerance)
             {
               const double error =
