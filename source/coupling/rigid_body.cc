@@ -706,28 +706,26 @@ namespace fdas
       // markers): weights on the new lattices.
       reinit_kernels(fluid);
 
-      std::vector<double> ustar, dl(X.size());
+      std::vector<double> ustar, slip(X.size());
       last_slip = 0;
       Tensor<1, dim> lambda_sum, momentum;
       Tensor<1, 3>   lambda_moment, angular;
       for (unsigned int c = 0; c < dim; ++c)
         {
-          auto               &u = fluid.velocity(c);
-          std::vector<double> du(u.size());
+          auto &u = fluid.velocity(c);
           for (unsigned int it = 0; it < forcing_iterations; ++it)
             {
               interp[c].interpolate(u, ustar);
               for (std::size_t m = 0; m < X.size(); ++m)
                 {
-                  dl[m] = (us[m][c] - ustar[m]) / dt;
-                  lambda[c][m] += dl[m];
+                  slip[m] = us[m][c] - ustar[m];
+                  lambda[c][m] += slip[m] / dt;
                   if (it == 0)
-                    last_slip = std::max(last_slip, std::abs(dl[m]) * dt);
+                    last_slip = std::max(last_slip, std::abs(slip[m]));
                 }
-              std::fill(du.begin(), du.end(), 0.0);
-              interp[c].spread(dl, JxW, du);
-              for (std::size_t i = 0; i < u.size(); ++i)
-                u[i] += dt * du[i];
+              // u += dt spread(delta_lambda) = spread(slip), straight into u
+              // (no full-grid temporary).
+              interp[c].spread(slip, JxW, u);
             }
         }
 
