@@ -10,3 +10,19 @@ deal_ii_pickup_tests()
 add_test(NAME parameters_doc_current
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/generate_parameter_doc.py
           --check --fdas $<TARGET_FILE:fdas> --output ${CMAKE_SOURCE_DIR}/doc/parameters.md)
+
+# A test and its mpirun=2 variant share one executable, and deal.II's
+# run_test.cmake may relink it at the start of either (its interrupt guard):
+# never run the two at the same time ("Text file busy").
+file(GLOB _mpi_outputs RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.mpirun=2.output)
+foreach(_output ${_mpi_outputs})
+  string(REPLACE ".mpirun=2.output" "" _name ${_output})
+  foreach(_build release debug)
+    if(TEST tests/${_name}.${_build} AND TEST tests/${_name}.mpirun=2.${_build})
+      set_tests_properties(tests/${_name}.${_build}
+                           tests/${_name}.mpirun=2.${_build}
+                           PROPERTIES RESOURCE_LOCK ${_name})
+    endif()
+  endforeach()
+endforeach()
