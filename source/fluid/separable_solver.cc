@@ -10,6 +10,43 @@ namespace fdas
 {
   namespace Fluid
   {
+    namespace
+    {
+      // The forward and backward in-place r2r plans of the transformed axes
+      // (dims) over the other axes (loops).
+      void
+      plan_in_place(const std::vector<fftw_iodim>    &dims,
+                    const std::vector<fftw_iodim>    &loops,
+                    const std::vector<fftw_r2r_kind> &fwd,
+                    const std::vector<fftw_r2r_kind> &bwd,
+                    double                           *buffer,
+                    const unsigned int                flags,
+                    fftw_plan                        &forward,
+                    fftw_plan                        &backward)
+      {
+        forward  = fftw_plan_guru_r2r(dims.size(),
+                                     dims.data(),
+                                     loops.size(),
+                                     loops.data(),
+                                     buffer,
+                                     buffer,
+                                     fwd.data(),
+                                     flags);
+        backward = fftw_plan_guru_r2r(dims.size(),
+                                      dims.data(),
+                                      loops.size(),
+                                      loops.data(),
+                                      buffer,
+                                      buffer,
+                                      bwd.data(),
+                                      flags);
+        AssertThrow(forward && backward,
+                    dealii::ExcMessage(
+                      "FFTW could not plan the separable solver"));
+      }
+    } // namespace
+
+
     template <int dim>
     SeparableSolver<dim>::~SeparableSolver()
     {
@@ -103,25 +140,14 @@ namespace fdas
         }
       if (!dims.empty())
         {
-          forward_plan  = fftw_plan_guru_r2r(dims.size(),
-                                            dims.data(),
-                                            loops.size(),
-                                            loops.data(),
-                                            buffer,
-                                            buffer,
-                                            fwd.data(),
-                                            fftw_flags);
-          backward_plan = fftw_plan_guru_r2r(dims.size(),
-                                             dims.data(),
-                                             loops.size(),
-                                             loops.data(),
-                                             buffer,
-                                             buffer,
-                                             bwd.data(),
-                                             fftw_flags);
-          AssertThrow(forward_plan && backward_plan,
-                      dealii::ExcMessage(
-                        "FFTW could not plan the separable solver"));
+          plan_in_place(dims,
+                        loops,
+                        fwd,
+                        bwd,
+                        buffer,
+                        fftw_flags,
+                        forward_plan,
+                        backward_plan);
         }
       std::memset(buffer, 0, n_total * sizeof(double));
       if (tridiagonal_axis >= 0)
@@ -302,25 +328,14 @@ namespace fdas
       loops.push_back(last);
       if (!dims.empty() && local_size > 0)
         {
-          forward_plan  = fftw_plan_guru_r2r(dims.size(),
-                                            dims.data(),
-                                            loops.size(),
-                                            loops.data(),
-                                            buffer,
-                                            buffer,
-                                            fwd.data(),
-                                            fftw_flags);
-          backward_plan = fftw_plan_guru_r2r(dims.size(),
-                                             dims.data(),
-                                             loops.size(),
-                                             loops.data(),
-                                             buffer,
-                                             buffer,
-                                             bwd.data(),
-                                             fftw_flags);
-          AssertThrow(forward_plan && backward_plan,
-                      dealii::ExcMessage(
-                        "FFTW could not plan the separable solver"));
+          plan_in_place(dims,
+                        loops,
+                        fwd,
+                        bwd,
+                        buffer,
+                        fftw_flags,
+                        forward_plan,
+                        backward_plan);
         }
       // Column plan: the last axis, contiguous over the columns of this rank.
       if (!ops[dim - 1].tridiagonal && col_size[rank] > 0)
