@@ -215,7 +215,14 @@ namespace fdas
           else
             line << "none relative_error = none";
           out << line.str() << '\n';
-          if (std::isnan(value))
+          const bool windowed = q.operation == "max" || q.operation == "min" ||
+                                q.operation == "range" ||
+                                q.operation == "average";
+          if (std::isnan(value) && windowed)
+            out << "note: " << q.column << " " << q.operation
+                << " is undefined: no statistics rows at t >= " << start_time
+                << " ('Analysis start time' after the end of the run)\n";
+          else if (std::isnan(value))
             out << "note: " << q.column << " " << q.operation
                 << " is undefined: the column has fewer than two upward "
                    "crossings of its mid-range at t >= "
