@@ -8,12 +8,14 @@ solid sub-problem (residual and tangent assembly, linear solver setup and solves
 coupling terms of Eq. 13, the rest of Newton), and the coupling layer (marker exchange
 and weights, interpolation, spreading; the multiplier update is the rest of the
 'coupling' section). Cases: FSI2 at the paper's resolution (D/h = 100: 1100 x 410 cells,
-the bar 210 x 12, started with the tip kick so that the bar moves from the first step),
+the bar 350 x 20 (cells of h: the paper's 210 x 12 would be 1.67 h, marker density
+2.8, which the direct forcing cannot take), started with the tip kick so that the bar
+moves from the first step),
 the 3D flag at this project's default resolution (128 x 128 x 32, 80 x 2 x 10) and at
 the paper's (512 x 512 x 128, 80 x 4 x 80; a few steps only).
 
 Part 2, linear solver: the solid sub-problem alone per step for each linear solver and
-tangent policy, on the FSI2 bar (210 x 12, the D/h = 100 coupled run), the flag plate
+tangent policy, on the FSI2 bar (350 x 20, the D/h = 100 coupled run), the flag plate
 (80 x 4 x 80) and the undulating plate of the paper's Fig. 10 (84 x 3 x 21, G = 1000,
 actuated), each immersed in a coarse fluid (the solid's cost does not depend on the
 grid but for the step size).
@@ -146,15 +148,15 @@ end
 def scenes():
     """case -> (prm text, description)."""
     s = {
-        "fsi2_paper": (fsi2(1100, 210, 12, 0.3, 0.002),
-                       "FSI2, D/h = 100 (1100 x 410), bar 210 x 12, CFL 0.4 (dt <= 0.002)"),
+        "fsi2_paper": (fsi2(1100, 350, 20, 0.3, 0.002),
+                       "FSI2, D/h = 100 (1100 x 410), bar 350 x 20, CFL 0.4 (dt <= 0.002)"),
         "flag_default": (flag(128, 80, 2, 10, 1.0),
                          "flag, 128 x 128 x 32, plate 80 x 2 x 10"),
         "flag_paper": (flag(512, 80, 4, 80, 0.02),
                        "flag, 512 x 512 x 128, plate 80 x 4 x 80 (dt <= 0.02 by CFL 0.4)"),
     }
     meshes = {
-        "fsi2bar": (fsi2(1100, 210, 12, 0.1, 0.002), "FSI2 bar 210 x 12 (D/h = 100)"),
+        "fsi2bar": (fsi2(1100, 350, 20, 0.1, 0.002), "FSI2 bar 350 x 20 (D/h = 100)"),
         "flag": (flag(64, 80, 4, 80, 0.1), "flag plate 80 x 4 x 80 (grid 64 x 64 x 16)"),
         "plate": (PLATE.format(end=0.1), "undulating plate 84 x 3 x 21 (grid 64 x 64 x 16)"),
     }

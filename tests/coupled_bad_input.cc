@@ -2,10 +2,11 @@
 // naming the parameter, no output): an elastic solid outside the fluid box,
 // closer to a wall than the kernel support, with cells more than twice the
 // grid spacing (fluid passes between its markers; the message names both
-// spacings), a clamp region that holds no vertex, a time integrator other than
-// the coupled scheme's, a rigid body with the elastic body's name. A body that
-// leaves the grid during the run is a numerical failure (exit code 2) naming
-// the body, the step and the time.
+// spacings), with markers that crowd their weights onto the kernel (marker
+// density 2 or more: the direct forcing over-corrects), a clamp region that
+// holds no vertex, a time integrator other than the coupled scheme's, a rigid
+// body with the elastic body's name. A body that leaves the grid during the run
+// is a numerical failure (exit code 2) naming the body, the step and the time.
 #include <deal.II/base/mpi.h>
 
 #include <fdas/core/command_line.h>
@@ -115,6 +116,18 @@ main(int argc, char **argv)
   expect_input_error("solid mesh coarser than 2 h",
                      scene("2, 1", 0),
                      "twice the fluid grid spacing h = 0.125");
+  // A 5 x 2 box of 1.6 h cells under the linear hat: every vertex holds
+  // 2.6 h^2 of weight on a kernel of mass h^2 (marker density 2.3).
+  expect_input_error(
+    "markers crowding the linear hat kernel",
+    scene("2, 1",
+          2,
+          "subsection Coupling\n set Delta kernel = linear hat\nend\n"
+          "subsection Solid\n subsection Geometry\n  set Model name = box\n"
+          "  subsection box\n   set Origin = 1.5, 0.8\n   set Length = 1\n"
+          "   set Thickness = 0.4\n   set Cells along length = 5\n"
+          "   set Cells across thickness = 2\n  end\n end\nend\n"),
+    "the marker density max_x sum_m w_m delta_h(x - X_m) is 2.3");
   expect_input_error(
     "clamp region holding no vertex",
     scene("2, 1", 2, "subsection Solid\n set Clamped region = x > 10\nend\n"),

@@ -81,6 +81,16 @@ namespace fdas
       body.vertex_weights(w);
       this->set_markers(fluid, std::move(x), std::move(w));
       this->check_inside_grid(fluid, "Solid/Geometry");
+      // A 2D vertex carries (edge / h)^2 of the grid's weight: cells more
+      // than about 1.4 h (2D) or 1.26 h (3D) long over-correct.
+      std::ostringstream advice;
+      advice << std::setprecision(4) << "The solid's longest cell edge is "
+             << body.maximal_edge_length() << " against the fluid grid spacing "
+             << h
+             << "; refine the solid mesh to cells of about h or less, or "
+                "choose a wider kernel ('Solid/Immersed body/Delta kernel', "
+                "e.g. 'smoothed 2-point').";
+      this->check_marker_density(fluid, "Solid/Geometry", advice.str());
       center = Point<dim>(body.center_of_mass());
       body.set_step_hook(this);
     }
@@ -159,8 +169,8 @@ namespace fdas
       // the inertia stays x^n).
       terms.initial_guess = solid.displacement();
       terms.initial_guess.add(dt, solid.velocity());
-      terms.lumped_inertia      = true;
-      terms.load                = 0;
+      terms.lumped_inertia = true;
+      terms.load           = 0;
 
       // At the vertices (the markers, update_markers()): W0 [u*/dt + (rho_r -
       // 1)(v^n/dt + Fr g)] - w^n lambda^n (W0 the reference masses, w^n the
@@ -240,7 +250,8 @@ namespace fdas
         << "': " << this->n_markers()
         << " vertex markers (trapezoidal), kernel '" << this->kernel
         << "', density ratio " << body.density_ratio() << ", longest cell edge "
-        << body.maximal_edge_length()
+        << body.maximal_edge_length() << ", marker density "
+        << this->density_at_setup
         << (with_fluid_stress ? ", fictitious-fluid stress on" :
                                 ", fictitious-fluid stress off");
       return s.str();

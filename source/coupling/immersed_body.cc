@@ -157,6 +157,49 @@ namespace fdas
 
 
     template <int dim>
+    double
+    ImmersedBody<dim>::marker_density(
+      const Fluid::NavierStokesSolver<dim> &fluid)
+    {
+      update_exchange(fluid, 0);
+      const std::vector<double> ones(X.size(), 1.0);
+      double                    density = 0;
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          std::vector<double> field(fluid.velocity(c).size(), 0.0);
+          exchange.spread(c, ones, JxW, field);
+          for (const double f : field)
+            density = std::max(density, f);
+        }
+      return Utilities::MPI::max(density, fluid.communicator());
+    }
+
+
+    template <int dim>
+    void
+    ImmersedBody<dim>::check_marker_density(
+      const Fluid::NavierStokesSolver<dim> &fluid,
+      const std::string                    &parameter,
+      const std::string                    &advice)
+    {
+      density_at_setup = marker_density(fluid);
+      if (density_at_setup >= 2)
+        {
+          std::ostringstream s;
+          s << std::setprecision(3) << "the markers of body '" << body_name
+            << "' crowd their weights onto the grid: the marker density "
+               "max_x sum_m w_m delta_h(x - X_m) is "
+            << density_at_setup
+            << " (about 1 for markers at the grid spacing), and at 2 or more "
+               "each direct-forcing correction overshoots the slip, which "
+               "then grows step after step. "
+            << advice;
+          throw InputError(parameter, s.str());
+        }
+    }
+
+
+    template <int dim>
     void
     ImmersedBody<dim>::set_markers(const Fluid::NavierStokesSolver<dim> &fluid,
                                    std::vector<Point<dim>> &&positions,

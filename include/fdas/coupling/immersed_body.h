@@ -222,6 +222,26 @@ namespace fdas
       kernel_reach(const Fluid::NavierStokesSolver<dim> &fluid) const;
 
       /**
+       * The largest marker density max_x sum_m JxW_m delta_h(x - X_m) over the
+       * velocity lattices (collective): about 1 where markers fill the body at
+       * the grid spacing. One direct-forcing correction multiplies the slip
+       * by 1 - J S W, whose largest eigenvalue is bounded by this density:
+       * at 2 or more the correction overshoots and the slip grows step after
+       * step (markers 1.7 h apart in 2D: 2.8).
+       */
+      double
+      marker_density(const Fluid::NavierStokesSolver<dim> &fluid);
+
+      /**
+       * InputError naming @p parameter if marker_density() is 2 or more, with
+       * @p advice on how to space the markers closer.
+       */
+      void
+      check_marker_density(const Fluid::NavierStokesSolver<dim> &fluid,
+                           const std::string                    &parameter,
+                           const std::string                    &advice);
+
+      /**
        * InputError naming @p parameter if any marker (all ranks) lies outside
        * the grid or closer to a non-periodic face than the kernel reach.
        */
@@ -233,6 +253,8 @@ namespace fdas
       double       reference_velocity = 1, reference_length = 1;
       double       the_force_scale    = 1;
       unsigned int forcing_iterations = 1;
+      /// marker_density() at setup (0 before).
+      double density_at_setup = 0;
 
       std::vector<dealii::Point<dim>>      X;
       std::vector<double>                  JxW;
