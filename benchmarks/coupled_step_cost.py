@@ -39,6 +39,7 @@ from fdas_bench_common import (ROOT, SCRATCH, run_fdas_timed, set_entry,  # noqa
 FSI2 = os.path.join(ROOT, "prm", "benchmarks", "turek_hron_fsi2.prm")
 FLAG = os.path.join(ROOT, "prm", "benchmarks", "flag_3d.prm")
 KICK = "0; 0.5*((x-2.4899)/3.5101)^2; 0"
+FSI2_PAPER_END = 0.3
 
 VARIANTS = {
     "direct-newton": ("direct", "every iteration", "1e-12"),
@@ -148,7 +149,7 @@ end
 def scenes():
     """case -> (prm text, description)."""
     s = {
-        "fsi2_paper": (fsi2(1100, 350, 20, 0.3, 0.002),
+        "fsi2_paper": (fsi2(1100, 350, 20, FSI2_PAPER_END, 0.002),
                        "FSI2, D/h = 100 (1100 x 410), bar 350 x 20, CFL 0.4 (dt <= 0.002)"),
         "flag_default": (flag(128, 80, 2, 10, 1.0),
                          "flag, 128 x 128 x 32, plate 80 x 2 x 10"),
@@ -214,6 +215,61 @@ def per_step(r, key):
 
 def fmt(x, digits=1):
     return "-" if x is None else ("%%.%df" % digits) % x
+
+
+def step_parts(r):
+    """(wall s per step of fluid + solid + coupling, fluid, solid, coupling share)."""
+    n = r.get("steps") or 0
+    if not n:
+        return None
+    t = r["timers"]
+    total = sum(t.get(k, 0) for k in ("fluid", "solid", "coupling"))
+    couple = r.get("exchange", 0) + r.get("interpolation", 0) + r.get("spreading", 0)
+    return total / n, t.get("fluid", 0) / n, t.get("solid", 0) / n, couple / total
+
+
+def targets(rows):
+    """The issue's targets against the measured rows, each stated as met or missed."""
+    L = ["## Targets", ""]
+    r = rows.get("fsi2_paper")
+    if r and step_parts(r):
+        step, fluid, solid, share = step_parts(r)
+        t_run = FSI2_PAPER_END
+        steps_needed = 150.0 / t_run * r["steps"]
+        hours = steps_needed * step / 3600
+        L.append("- FSI2 at the paper's resolution (D/h = 100) to the periodic state, t = 150 "
+                 "(15 s), in under 30 minutes: **missed**. %d steps of %.3g s wall each "
+                 "(mean dt %.3g over the first %.2g time units) project to %.0f steps, %.1f "
+                 "hours on one rank (%.0fx the target)." % (
+                     r["steps"], step, t_run / r["steps"], t_run, steps_needed, hours,
+                     hours * 60 / 30) if hours > 0.5 else
+                 "- FSI2 at the paper's resolution to t = 150 in under 30 minutes: met "
+                 "(%.1f hours projected)." % hours)
+    for case in ("fsi2_paper", "flag_default", "flag_paper"):
+        r = rows.get(case)
+        if not r or not step_parts(r):
+            continue
+        step, fluid, solid, share = step_parts(r)
+        L.append("- %s: coupling (exchange + interpolation + spreading) %.1f %% of a step, "
+                 "target at most 10 %%: **%s**; solid %.3g s against fluid %.3g s per step, "
+                 "target solid <= fluid: **%s** (%.2fx)." % (
+                     r["description"], 100 * share, "met" if share <= 0.1 else "missed",
+                     solid, fluid, "met" if solid <= fluid else "missed", solid / fluid))
+    best = {}
+    for mesh in ("fsi2bar", "flag", "plate"):
+        done = [(per_step(rows[k], "solid"), v) for v in VARIANTS
+                for k in ["solver_%s_%s" % (mesh, v)]
+                if k in rows and not rows[k].get("failure") and rows[k].get("steps")]
+        if done:
+            t, v = min(done)
+            ref = [x for x, w in done if w == "direct-newton"]
+            best[mesh] = v
+            L.append("- Solid linear solver on the %s mesh: fastest %s / '%s' (%.1f ms per "
+                     "step)%s." % (mesh, VARIANTS[v][0], VARIANTS[v][1], t,
+                                   ", %.2fx faster than direct / every iteration" %
+                                   (ref[0] / t) if ref else ""))
+    L.append("")
+    return L
 
 
 def render():
@@ -282,6 +338,7 @@ def render():
                 fmt(r["krylov"] / r["newton"] if r.get("krylov") and r.get("newton")
                     else None, 1),
                 "stopped: " + r["failure"] if r.get("failure") else "completed"))
+    L += [""] + targets(rows)
     L.append("")
     with open(os.path.join(ROOT, "doc", "coupled_performance.md"), "w") as f:
         f.write("\n".join(L))
