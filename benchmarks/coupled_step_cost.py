@@ -21,7 +21,7 @@ actuated), each immersed in a coarse fluid (the solid's cost does not depend on 
 grid but for the step size).
 
 Every run is saved to build/bench-scratch/cost_<case>.json; --render-only rewrites the
-doc from them. Usage:
+doc from them (and appends benchmarks/coupled_performance_discussion.md). Usage:
   /usr/bin/python3 benchmarks/coupled_step_cost.py [--only case1,case2] [--render-only]
 Cases: fsi2_paper, flag_default, flag_paper, and solver_<mesh>_<variant> with mesh in
 fsi2bar, flag, plate and variant in direct-newton, direct-whenslow, direct-everystep,
@@ -40,6 +40,8 @@ FSI2 = os.path.join(ROOT, "prm", "benchmarks", "turek_hron_fsi2.prm")
 FLAG = os.path.join(ROOT, "prm", "benchmarks", "flag_3d.prm")
 KICK = "0; 0.5*((x-2.4899)/3.5101)^2; 0"
 FSI2_PAPER_END = 0.3
+# Hand-written reading of the tables, appended to the doc.
+DISCUSSION = os.path.join(ROOT, "benchmarks", "coupled_performance_discussion.md")
 
 VARIANTS = {
     "direct-newton": ("direct", "every iteration", "1e-12"),
@@ -339,6 +341,8 @@ def render():
                     else None, 1),
                 "stopped: " + r["failure"] if r.get("failure") else "completed"))
     L += [""] + targets(rows)
+    if os.path.exists(DISCUSSION):
+        L.append(open(DISCUSSION).read().rstrip())
     L.append("")
     with open(os.path.join(ROOT, "doc", "coupled_performance.md"), "w") as f:
         f.write("\n".join(L))

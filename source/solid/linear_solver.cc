@@ -8,6 +8,8 @@
 #include <fdas/core/input_error.h>
 #include <fdas/solid/linear_solver.h>
 
+#include <algorithm>
+
 namespace fdas
 {
   namespace Solid
@@ -136,13 +138,12 @@ namespace fdas
       Timer timer;
       if (the_method == "direct" && serial)
         {
-          Vector<double> rhs(b.size());
-          for (const auto i : b.locally_owned_elements())
-            rhs[i] = b[i];
+          // One rank owns every entry, in order: copy the storage (indexing
+          // by global number looks each entry up in the Epetra map).
+          AssertDimension(b.locally_owned_size(), b.size());
+          Vector<double> rhs(b.begin(), b.end());
           umfpack.solve(rhs);
-          for (const auto i : x.locally_owned_elements())
-            x[i] = rhs[i];
-          x.compress(VectorOperation::insert);
+          std::copy(rhs.begin(), rhs.end(), x.begin());
         }
       else if (the_method == "direct")
         amesos->solve(x, b);

@@ -48,8 +48,11 @@ namespace fdas
                         "times); also rejects steps that invert an element.");
       prm.declare_entry(
         "Tangent update",
-        "every iteration",
-        Patterns::Selection("every iteration|every step|when slow"),
+        "automatic",
+        Patterns::Selection("automatic|every iteration|every step|when slow"),
+        "automatic: 'when slow' for a solid in the fluid (the fastest on the "
+        "FSI2 bar, the flag and the undulating plate, "
+        "doc/coupled_performance.md), 'every iteration' in vacuum; "
         "every iteration: Newton's method; every step: the tangent of the "
         "first iteration of each step is reused for the others (modified "
         "Newton); when slow: a tangent is kept across steps and rebuilt only "
@@ -70,8 +73,10 @@ namespace fdas
       absolute_tolerance = prm.get_double("Newton absolute tolerance");
       max_iterations     = prm.get_integer("Newton maximum iterations");
       line_search        = prm.get_bool("Line search");
-      tangent_update     = prm.get("Tangent update");
-      print_iterations   = prm.get_bool("Report iterations");
+      tangent_choice     = prm.get("Tangent update");
+      tangent_update =
+        tangent_choice == "automatic" ? "every iteration" : tangent_choice;
+      print_iterations = prm.get_bool("Report iterations");
     }
 
 

@@ -345,7 +345,8 @@ namespace fdas
     {
       return "geometry '" + geometry_name + "', material '" + material_name +
              "', " + (active_strain.is_active() ? "active" : "passive") +
-             ", time integrator '" + TimeIntegrator::name_of(scheme) + "'";
+             ", time integrator '" + TimeIntegrator::name_of(scheme) +
+             "', tangent update '" + newton.tangent_policy() + "'";
     }
 
     template <int dim>

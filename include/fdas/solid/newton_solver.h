@@ -83,6 +83,22 @@ namespace fdas
             const double                           length,
             const dealii::ConditionalOStream      &report);
 
+      /// Resolves 'Tangent update = automatic': 'when slow' if the solid is
+      /// coupled to the fluid (@p coupled), 'every iteration' if not.
+      void
+      resolve_automatic(const bool coupled)
+      {
+        if (tangent_choice == "automatic")
+          tangent_update = coupled ? "when slow" : "every iteration";
+      }
+
+      /// The tangent policy in use ('Tangent update', resolved).
+      const std::string &
+      tangent_policy() const
+      {
+        return tangent_update;
+      }
+
       /// Forgets the reused tangent (the matrix changed, e.g. a new dt).
       void
       invalidate_tangent()
@@ -100,6 +116,7 @@ namespace fdas
       unsigned int max_iterations   = 25;
       bool         line_search      = true;
       bool         print_iterations = false;
+      std::string  tangent_choice   = "automatic";
       std::string  tangent_update   = "every iteration";
       bool         have_tangent     = false;
     };

@@ -78,6 +78,7 @@ namespace fdas
       set_step_hook(StepHook<dim> *hook)
       {
         step_hook = hook;
+        newton.resolve_automatic(hook != nullptr);
       }
 
       /// Advances from t_n to t_n + dt; throws NumericalError on failure.
