@@ -4,7 +4,9 @@
 #include <fdas/core/input_error.h>
 #include <fdas/coupling/elastic_body.h>
 
+#include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace fdas
@@ -31,7 +33,19 @@ namespace fdas
         "Include the viscous stress of the fictitious fluid inside the solid, "
         "pulled back to the reference configuration, in the solid sub-problem "
         "(the seed paper's Eq. 13); false leaves it out (to measure its "
-        "effect; it is 1/Re times the solid's strain rate).");
+        "effect; it is 1/Re times the solid's strain rate). The term is "
+        "explicit and anti-dissipative: see 'Fluid stress limit'.");
+      prm.declare_entry(
+        "Fluid stress limit",
+        "0.5",
+        Patterns::Double(0),
+        "Bound on beta = nu dt / (rho_r h^2 + G dt^2) (nu = 1/Re, h the fluid "
+        "grid spacing, G the smallest shear modulus) with 'Fluid stress = "
+        "true': the explicit fictitious-fluid stress hands energy back to the "
+        "solid, and runs with beta from about 0.6 on blew up "
+        "(doc/stability.md). A fixed step above the bound is an input error, "
+        "a CFL-controlled step above it stops the run before it is taken; 0 "
+        "disables the check.");
     }
 
 
@@ -41,7 +55,60 @@ namespace fdas
                                        const std::string &p)
     {
       this->parse_common_parameters(prm, p);
-      with_fluid_stress = prm.get_bool("Fluid stress");
+      with_fluid_stress  = prm.get_bool("Fluid stress");
+      fluid_stress_limit = prm.get_double("Fluid stress limit");
+    }
+
+
+    template <int dim>
+    double
+    ElasticBody<dim>::fluid_stress_number(
+      const Fluid::NavierStokesSolver<dim> &fluid,
+      const double                          dt) const
+    {
+      const double h = fluid.grid().h(), nu = 1. / fluid.reynolds_number();
+      return nu * dt /
+             (body.density_ratio() * h * h + min_shear_modulus * dt * dt);
+    }
+
+
+    template <int dim>
+    std::string
+    ElasticBody<dim>::fluid_stress_diagnosis(
+      const Fluid::NavierStokesSolver<dim> &fluid,
+      const double                          dt) const
+    {
+      const double beta = fluid_stress_number(fluid, dt);
+      if (!with_fluid_stress || fluid_stress_limit == 0 ||
+          beta <= fluid_stress_limit)
+        return "";
+      // beta <= limit for dt <= dt_1 or dt >= dt_2, the roots of
+      // limit (rho_r h^2 + G dt^2) = nu dt.
+      const double h = fluid.grid().h(), nu = 1. / fluid.reynolds_number();
+      const double c = fluid_stress_limit * body.density_ratio() * h * h,
+                   a = fluid_stress_limit * min_shear_modulus;
+      const double       root = std::sqrt(std::max(0.0, nu * nu - 4 * a * c));
+      const double       dt_1 = 2 * c / (nu + root);
+      std::ostringstream s;
+      s << std::setprecision(4)
+        << "the fictitious fluid's viscous stress in the solid sub-problem is "
+           "explicit and anti-dissipative, and with nu = 1/Re = "
+        << nu << ", dt = " << dt << ", fluid grid spacing h = " << h
+        << ", rho_r = " << body.density_ratio()
+        << " and smallest shear modulus G = " << min_shear_modulus
+        << " its stability number beta = nu dt / (rho_r h^2 + G dt^2) = "
+        << beta << " exceeds 'Solid/Immersed body/Fluid stress limit' = "
+        << fluid_stress_limit
+        << " (runs from about 0.6 on blew up, doc/stability.md). Set "
+           "'Solid/Immersed body/Fluid stress = false' (the term is 1/Re times "
+           "the solid's strain rate), or keep the step below "
+        << dt_1;
+      if (a > 0)
+        s << " or above " << (nu + root) / (2 * a)
+          << " (where the solid's stiffness G dt^2 dominates, a smaller step "
+             "makes it worse)";
+      s << '.';
+      return s.str();
     }
 
 
@@ -60,9 +127,11 @@ namespace fdas
           "paper (Eq. 13), whose inertia is the implicit one; set "
           "'Time integrator = implicit' (got '" +
             body.integrator_name() + "')");
-      // Markers farther apart than 2 h let fluid through between them.
+      // Markers farther apart than 2 h let fluid through between them (the
+      // tolerance admits cells of exactly 2 h whose vertex coordinates carry
+      // round-off, e.g. 0.1 = 2.0 - 1.9).
       const double h = fluid.grid().h();
-      if (body.maximal_edge_length() > 2 * h)
+      if (body.maximal_edge_length() > 2 * h * (1 + 1e-10))
         {
           std::ostringstream s;
           s << std::setprecision(4) << "the solid's longest cell edge ("
@@ -83,6 +152,24 @@ namespace fdas
       this->check_inside_grid(fluid, "Solid/Geometry");
       center = Point<dim>(body.center_of_mass());
       body.set_step_hook(this);
+
+      // The softest material of the mesh bounds the stability number of the
+      // explicit fictitious-fluid stress (fluid_stress_number()).
+      min_shear_modulus = std::numeric_limits<double>::max();
+      for (const auto &cell : body.get_dof_handler().active_cell_iterators())
+        if (cell->is_locally_owned())
+          min_shear_modulus =
+            std::min(min_shear_modulus,
+                     body.material_model().shear_modulus(cell->material_id()));
+      min_shear_modulus =
+        Utilities::MPI::min(min_shear_modulus, fluid.communicator());
+      if (fluid.cfl_number() == 0)
+        {
+          const std::string why =
+            fluid_stress_diagnosis(fluid, fluid.maximum_time_step());
+          if (!why.empty())
+            throw InputError("Solid/Immersed body/Fluid stress", why);
+        }
     }
 
 
@@ -117,6 +204,13 @@ namespace fdas
                               const unsigned int                    step,
                               const double                          dt)
     {
+      // A CFL-controlled step may leave the stable range of the explicit
+      // fictitious-fluid stress (a fixed one was checked in setup()).
+      const std::string why = fluid_stress_diagnosis(fluid, dt);
+      if (!why.empty())
+        throw NumericalError(step,
+                             fluid.time(),
+                             "body '" + this->body_name + "': " + why);
       step_fluid  = &fluid;
       step_number = step;
       try
@@ -159,8 +253,8 @@ namespace fdas
       // the inertia stays x^n).
       terms.initial_guess = solid.displacement();
       terms.initial_guess.add(dt, solid.velocity());
-      terms.lumped_inertia      = true;
-      terms.load                = 0;
+      terms.lumped_inertia = true;
+      terms.load           = 0;
 
       // At the vertices (the markers, update_markers()): W0 [u*/dt + (rho_r -
       // 1)(v^n/dt + Fr g)] - w^n lambda^n (W0 the reference masses, w^n the

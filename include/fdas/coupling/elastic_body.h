@@ -55,14 +55,17 @@ namespace fdas
       /**
        * Checks the solid against the grid (inside it, away from non-periodic
        * faces, vertex spacing at most 2 h: InputError naming both spacings)
-       * and installs the coupling terms as the solid's step hook. The solid
-       * must be set up and use the implicit time integrator.
+       * and, for a fixed step, the fictitious-fluid stress against 'Fluid
+       * stress limit' (InputError naming 'Fluid stress'), and installs the
+       * coupling terms as the solid's step hook. The solid must be set up and
+       * use the implicit time integrator.
        */
       void
       setup(const Fluid::NavierStokesSolver<dim> &fluid,
             const std::string                    &default_kernel) override;
 
-      /// The solid sub-problem (Eq. 13) with u* in @p fluid.
+      /// The solid sub-problem (Eq. 13) with u* in @p fluid; a step whose
+      /// fictitious-fluid stress exceeds its limit stops before it is taken.
       void
       advance(const Fluid::NavierStokesSolver<dim> &fluid,
               const unsigned int                    step,
@@ -102,6 +105,16 @@ namespace fdas
         return body;
       }
 
+      /**
+       * The stability number beta = nu dt / (rho_r h^2 + G dt^2) of the
+       * explicit fictitious-fluid stress for a step @p dt (nu = 1/Re, h the
+       * fluid grid spacing, G the smallest shear modulus of the solid);
+       * measured unstable from about 0.6 on (doc/stability.md).
+       */
+      double
+      fluid_stress_number(const Fluid::NavierStokesSolver<dim> &fluid,
+                          const double                          dt) const;
+
     protected:
       void
       update_markers(const Fluid::NavierStokesSolver<dim> &fluid,
@@ -122,8 +135,16 @@ namespace fdas
                      const double                 dt,
                      Solid::StepTerms            &terms) override;
 
+      /// Empty if beta(@p dt) is within 'Fluid stress limit', else why not
+      /// and the steps that keep it (for InputError and NumericalError).
+      std::string
+      fluid_stress_diagnosis(const Fluid::NavierStokesSolver<dim> &fluid,
+                             const double                          dt) const;
+
       Solid::SolidBody<dim>                &body;
-      bool                                  with_fluid_stress = true;
+      bool                                  with_fluid_stress  = true;
+      double                                fluid_stress_limit = 0.5;
+      double                                min_shear_modulus  = 0;
       MarkerExchange<dim>                   gauss_exchange;
       const Fluid::NavierStokesSolver<dim> *step_fluid  = nullptr;
       unsigned int                          step_number = 0;

@@ -222,6 +222,13 @@ namespace fdas
         return cfl_last;
       }
 
+      /// 'CFL number': the target of the adaptive step (0: fixed steps).
+      double
+      cfl_number() const
+      {
+        return cfl_target;
+      }
+
       /// sum_a max|u_a - U_a| over the grid for the current velocity (the
       /// CFL number of a step dt is dt times this over h).
       double
