@@ -2,10 +2,11 @@
 // naming the parameter, no output): an elastic solid outside the fluid box,
 // closer to a wall than the kernel support, with cells more than twice the
 // grid spacing (fluid passes between its markers; the message names both
-// spacings), a clamp region that holds no vertex, a time integrator other than
-// the coupled scheme's, a rigid body with the elastic body's name. A body that
-// leaves the grid during the run is a numerical failure (exit code 2) naming
-// the body, the step and the time.
+// spacings) or as long as the kernel's support (the linear hat at 2 h leaves
+// the grid points midway between markers unseen), a clamp region that holds
+// no vertex, a time integrator other than the coupled scheme's, a rigid body
+// with the elastic body's name. A body that leaves the grid during the run is
+// a numerical failure (exit code 2) naming the body, the step and the time.
 #include <deal.II/base/mpi.h>
 
 #include <fdas/core/command_line.h>
@@ -115,6 +116,18 @@ main(int argc, char **argv)
   expect_input_error("solid mesh coarser than 2 h",
                      scene("2, 1", 0),
                      "twice the fluid grid spacing h = 0.125");
+  // Cells of exactly 2 h with the linear hat (support 2 h): the grid points
+  // midway between two markers get no weight from either.
+  expect_input_error(
+    "solid cells as long as the kernel support",
+    scene("2, 1",
+          2,
+          "subsection Coupling\n set Delta kernel = linear hat\nend\n"
+          "subsection Solid\n subsection Geometry\n  set Model name = box\n"
+          "  subsection box\n   set Origin = 1.5, 0.75\n   set Length = 1\n"
+          "   set Thickness = 0.5\n   set Cells along length = 8\n"
+          "   set Cells across thickness = 2\n  end\n end\nend\n"),
+    "is as long as the support of the 'linear hat' kernel");
   expect_input_error(
     "clamp region holding no vertex",
     scene("2, 1", 2, "subsection Solid\n set Clamped region = x > 10\nend\n"),

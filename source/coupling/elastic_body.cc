@@ -127,21 +127,37 @@ namespace fdas
           "paper (Eq. 13), whose inertia is the implicit one; set "
           "'Time integrator = implicit' (got '" +
             body.integrator_name() + "')");
-      // Markers farther apart than 2 h let fluid through between them (the
-      // tolerance admits cells of exactly 2 h whose vertex coordinates carry
-      // round-off, e.g. 0.1 = 2.0 - 1.9).
-      const double h = fluid.grid().h();
-      if (body.maximal_edge_length() > 2 * h * (1 + 1e-10))
+      // Markers farther apart than 2 h let fluid through between them, and so
+      // do markers as far apart as the kernel's support: the grid points
+      // midway get no weight from either (the linear hat at exactly 2 h: the
+      // FSI2 bar with two cells across blew up within 100 steps). The
+      // tolerance absorbs round-off in the vertex coordinates (0.1 = 2.0 -
+      // 1.9).
+      const double h = fluid.grid().h(), edge = body.maximal_edge_length(),
+                   support = 2 * this->kernel_reach(fluid);
+      if (edge > 2 * h * (1 + 1e-10) || edge >= support * (1 - 1e-10))
         {
+          const bool         gap = edge <= 2 * h * (1 + 1e-10);
           std::ostringstream s;
-          s << std::setprecision(4) << "the solid's longest cell edge ("
-            << body.maximal_edge_length()
-            << ") is more than twice the fluid grid spacing h = " << h
-            << ": its vertices, the markers of the multiplier, are so far "
-               "apart that fluid passes between them. Refine the solid mesh "
-               "to cells of at most "
-            << 2 * h
-            << " or refine the fluid grid ('Fluid/Grid/Cells along x').";
+          s << std::setprecision(4) << "the solid's longest cell edge (" << edge
+            << ") is "
+            << (gap ? "as long as the support of the '" + this->kernel +
+                        "' kernel, 2 h with the fluid grid spacing h = " :
+                      "more than twice the fluid grid spacing h = ")
+            << h
+            << (gap ? ": the grid points midway between two of its vertices, "
+                      "the markers of the multiplier, get no weight from "
+                      "either, and fluid passes between them. Refine the "
+                      "solid mesh to cells shorter than " :
+                      ": its vertices, the markers of the multiplier, are so "
+                      "far apart that fluid passes between them. Refine the "
+                      "solid mesh to cells of at most ")
+            << std::min(2 * h, support)
+            << (gap ? ", use a coarser fluid grid ('Fluid/Grid/Cells along "
+                      "x') or a kernel of wider support ('Coupling/Delta "
+                      "kernel = smoothed 2-point')." :
+                      " or use a coarser fluid grid ('Fluid/Grid/Cells along "
+                      "x').");
           throw InputError("Solid/Geometry", s.str());
         }
       std::vector<Point<dim>> x;

@@ -54,7 +54,8 @@ namespace fdas
 
       /**
        * Checks the solid against the grid (inside it, away from non-periodic
-       * faces, vertex spacing at most 2 h: InputError naming both spacings)
+       * faces, vertex spacing at most 2 h and shorter than the kernel's
+       * support: InputError naming both spacings)
        * and, for a fixed step, the fictitious-fluid stress against 'Fluid
        * stress limit' (InputError naming 'Fluid stress'), and installs the
        * coupling terms as the solid's step hook. The solid must be set up and
