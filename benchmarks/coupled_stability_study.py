@@ -25,6 +25,7 @@ import json
 import math
 import os
 import re
+import shutil
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -42,7 +43,7 @@ INFLOW = "1.5*y*(4.1-y)/(2.05*2.05)"
 
 FSI2_BASE = dict(end=30, t_a=20, Re=100, rho=10, model="svk", G=500, nu_s=0.4, lam=None,
                  cfl=0.4, dt=0.01, th=0.2, ny=4, stress="true", impulsive=False,
-                 limit=None)
+                 limit=None, kernel=None)
 
 
 def fsi2_scene(p):
@@ -76,6 +77,8 @@ subsection Solid
   end
 end
 """ % (p["G"], p["lam"])
+    if p["kernel"]:
+        txt = set_entry(txt, "Delta kernel", p["kernel"])
     if p["impulsive"]:
         txt = set_entry(txt, "Velocity", INFLOW + "; 0")
     txt += "\nsubsection Output\n  set Terminal interval = 100000\nend\n"
@@ -219,6 +222,8 @@ CASES = [
     # Turek-Hron FSI2 geometry, t = 80: against the benchmark
     ("fsi2-long-base", "fsi2", "fsi2", dict(LONG)),
     ("fsi2-long-2cells", "fsi2", "fsi2", dict(LONG, ny=2)),
+    ("fsi2-long-2cells-smoothed", "fsi2", "fsi2", dict(LONG, ny=2,
+                                                       kernel="smoothed 2-point")),
     ("fsi2-long-dt0.005", "fsi2", "fsi2", dict(LONG, cfl=0, dt=0.005)),
     ("fsi2-long-nostress", "fsi2", "fsi2", dict(LONG, stress="false")),
     # t = 30
@@ -238,6 +243,7 @@ CASES = [
     ("fsi2-Re5000", "fsi2", "fsi2", dict(Re=5000)),
     ("fsi2-Re5000-rho1", "fsi2", "fsi2", dict(Re=5000, rho=1)),
     ("fsi2-2cells", "fsi2", "fsi2", dict(ny=2)),
+    ("fsi2-2cells-smoothed", "fsi2", "fsi2", dict(ny=2, kernel="smoothed 2-point")),
     ("fsi2-1cell", "fsi2", "fsi2", dict(ny=1)),
     ("fsi2-th0.1-2cells", "fsi2", "fsi2", dict(th=0.1, ny=2)),
     ("fsi2-th0.1-1cell", "fsi2", "fsi2", dict(th=0.1, ny=1)),
@@ -303,6 +309,8 @@ CASES = [
                                                    Re=0.4, limit=0)),
     ("lim-disk-G1e3-Re0.3", "limit", "disk", dict(G=1000, lam=1e4, dt=0.005, end=1,
                                                    Re=0.3, limit=0)),
+    ("lim-disk-G1e3-Re0.25", "limit", "disk", dict(G=1000, lam=1e4, dt=0.005, end=1,
+                                                    Re=0.25, limit=0)),
     ("lim-disk-G1e3-Re0.2", "limit", "disk", dict(G=1000, lam=1e4, dt=0.005, end=1,
                                                    Re=0.2, limit=0)),
     ("lim-disk-G1e3-Re0.1", "limit", "disk", dict(G=1000, lam=1e4, dt=0.005, end=1,
@@ -313,19 +321,41 @@ CASES = [
                                                    limit=0)),
     ("lim-beam-Re0.5", "limit", "free", dict(Re=0.5, limit=0)),
     ("lim-beam-Re0.4", "limit", "free", dict(Re=0.4, limit=0)),
+    ("lim-beam-Re0.4-t6", "limit", "free", dict(Re=0.4, end=6, limit=0)),
+    ("lim-beam-Re0.375-t6", "limit", "free", dict(Re=0.375, end=6, limit=0)),
+    ("lim-beam-Re0.35", "limit", "free", dict(Re=0.35, limit=0)),
     ("lim-beam-Re0.3", "limit", "free", dict(Re=0.3, limit=0)),
     ("lim-beam-Re0.1", "limit", "free", dict(Re=0.1, limit=0)),
     ("lim-beam-h0.06-Re0.4", "limit", "free", dict(h=0.06, ny=4, Re=0.4, end=1, limit=0)),
     ("lim-beam-h0.06-Re0.3", "limit", "free", dict(h=0.06, ny=4, Re=0.3, end=1, limit=0)),
     ("lim-beam-G1e4-Re0.05", "limit", "free", dict(G=1e4, lam=1e5, Re=0.05, end=1,
                                                     limit=0)),
+    ("lim-beam-G1e4-Re0.06-t6", "limit", "free", dict(G=1e4, lam=1e5, Re=0.06, end=6,
+                                                       limit=0)),
+    ("lim-beam-G1e4-Re0.05-t6", "limit", "free", dict(G=1e4, lam=1e5, Re=0.05, end=6,
+                                                       limit=0)),
+    ("lim-beam-G1e4-Re0.04-t6", "limit", "free", dict(G=1e4, lam=1e5, Re=0.04, end=6,
+                                                       limit=0)),
+    ("lim-beam-G1e4-Re0.035", "limit", "free", dict(G=1e4, lam=1e5, Re=0.035, end=1,
+                                                     limit=0)),
     ("lim-beam-G1e4-Re0.03", "limit", "free", dict(G=1e4, lam=1e5, Re=0.03, end=1,
                                                     limit=0)),
+    ("lim-beam-G1e5-Re0.006-t6", "limit", "free", dict(G=1e5, lam=1e6, Re=0.006, end=6,
+                                                        limit=0)),
+    ("lim-beam-G1e5-Re0.005-t6", "limit", "free", dict(G=1e5, lam=1e6, Re=0.005, end=6,
+                                                        limit=0)),
+    ("lim-beam-G1e5-Re0.0045-t6", "limit", "free", dict(G=1e5, lam=1e6, Re=0.0045,
+                                                         end=6, limit=0)),
+    ("lim-beam-G1e5-Re0.004", "limit", "free", dict(G=1e5, lam=1e6, Re=0.004, end=1,
+                                                     limit=0)),
     # the same with the check (the default limit)
     ("chk-disk-Re1", "limit", "disk", dict(Re=1)),
     ("chk-disk-G1e3-Re0.1", "limit", "disk", dict(G=1000, lam=1e4, dt=0.005, end=1,
                                                    Re=0.1)),
+    ("chk-beam-Re0.5", "limit", "free", dict(Re=0.5)),
     ("chk-beam-Re0.3", "limit", "free", dict(Re=0.3)),
+    ("chk-beam-Re0.3-cfl", "limit", "free", dict(Re=0.3, cfl=0.4)),
+    ("chk-beam-G1e4-Re0.04", "limit", "free", dict(G=1e4, lam=1e5, Re=0.04)),
 ]
 
 # ------------------------------------------------------------------------ measuring
@@ -370,6 +400,9 @@ def run_case(case_id, table, scene, overrides):
     p = resolve(dict(base, **overrides))
     commit = git_commit()
     os.makedirs(RESULTS, exist_ok=True)
+    # a run that stops before its first step writes nothing: no stale statistics
+    shutil.rmtree(os.path.join(SCRATCH, "coupled_stability", case_id + "-out"),
+                  ignore_errors=True)
     wall, cpu, out, code = run_fdas_timed(make(p), "coupled_stability/" + case_id,
                                           ok_codes=(0, 1, 2, 4))
     failure = [l[len("fdas: "):] for l in out.splitlines() if l.startswith("fdas: ")

@@ -37,13 +37,14 @@ namespace fdas
         "explicit and anti-dissipative: see 'Fluid stress limit'.");
       prm.declare_entry(
         "Fluid stress limit",
-        "0.5",
+        "0.4",
         Patterns::Double(0),
         "Bound on beta = nu dt / (rho_r h^2 + G dt^2) (nu = 1/Re, h the fluid "
         "grid spacing, G the smallest shear modulus) with 'Fluid stress = "
         "true': the explicit fictitious-fluid stress hands energy back to the "
-        "solid, and runs with beta from about 0.6 on blew up "
-        "(doc/stability.md). A fixed step above the bound is an input error, "
+        "solid; measured, every run up to beta = 0.44 was stable and stiff "
+        "beams blew up from 0.5 on (doc/stability.md). A fixed step above the "
+        "bound is an input error, "
         "a CFL-controlled step above it stops the run before it is taken; 0 "
         "disables the check.");
     }
@@ -99,7 +100,7 @@ namespace fdas
         << " its stability number beta = nu dt / (rho_r h^2 + G dt^2) = "
         << beta << " exceeds 'Solid/Immersed body/Fluid stress limit' = "
         << fluid_stress_limit
-        << " (runs from about 0.6 on blew up, doc/stability.md). Set "
+        << " (stiff beams blew up from 0.5 on, doc/stability.md). Set "
            "'Solid/Immersed body/Fluid stress = false' (the term is 1/Re times "
            "the solid's strain rate), or keep the step below "
         << dt_1;

@@ -110,7 +110,7 @@ namespace fdas
        * The stability number beta = nu dt / (rho_r h^2 + G dt^2) of the
        * explicit fictitious-fluid stress for a step @p dt (nu = 1/Re, h the
        * fluid grid spacing, G the smallest shear modulus of the solid);
-       * measured unstable from about 0.6 on (doc/stability.md).
+       * measured stable up to 0.44, unstable from 0.5 on (doc/stability.md).
        */
       double
       fluid_stress_number(const Fluid::NavierStokesSolver<dim> &fluid,
@@ -144,7 +144,7 @@ namespace fdas
 
       Solid::SolidBody<dim>                &body;
       bool                                  with_fluid_stress  = true;
-      double                                fluid_stress_limit = 0.5;
+      double                                fluid_stress_limit = 0.4;
       double                                min_shear_modulus  = 0;
       MarkerExchange<dim>                   gauss_exchange;
       const Fluid::NavierStokesSolver<dim> *step_fluid  = nullptr;
