@@ -247,6 +247,8 @@ CASES = [
     ("fsi2-1cell", "fsi2", "fsi2", dict(ny=1)),
     ("fsi2-th0.1-2cells", "fsi2", "fsi2", dict(th=0.1, ny=2)),
     ("fsi2-th0.1-1cell", "fsi2", "fsi2", dict(th=0.1, ny=1)),
+    ("fsi2-th0.1-1cell-smoothed", "fsi2", "fsi2", dict(th=0.1, ny=1,
+                                                       kernel="smoothed 2-point")),
     ("fsi2-th0.05-1cell", "fsi2", "fsi2", dict(th=0.05, ny=1)),
     ("fsi2-th0.05-1cell-G1e5", "fsi2", "fsi2", dict(th=0.05, ny=1, G=1e5)),
     ("fsi2-Re1", "fsi2", "fsi2", dict(Re=1)),
@@ -481,7 +483,9 @@ def outcome(r):
 
 
 def change(r, base):
-    ov = {k: v for k, v in r["overrides"].items() if k not in ("limit",)}
+    # the settings every row of a time-step table shares are in its title
+    common = {"fsi2-dt": ("impulsive", "end", "t_a"), "free-dt": ("end",)}.get(r["table"], ())
+    ov = {k: v for k, v in r["overrides"].items() if k not in ("limit",) + common}
     return ", ".join("%s=%s" % (k, ov[k]) for k in sorted(ov)) or "base"
 
 
@@ -521,13 +525,18 @@ def render_rows(rows, table):
         out.append("|" + "---|" * 17)
     else:
         out.append("| # | case | body | G | rho_r | Re | dt | h | h_s | nu dt / h^2 | "
-                   "nu dt / (rho_r h_s^2) | beta | outcome | steps | E(end) / E(0) | "
-                   "largest energy gain in a step / E(0) | wall (s) |")
-        out.append("|" + "---|" * 17)
-    ref = None
-    if table in ("fsi2-dt", "free-dt"):
-        ref = next((r for r in reversed(rows) if r["id"].endswith("fixed100")), None)
+                   "nu dt / (rho_r h_s^2) | G dt^2 / (rho_r h^2) | beta | outcome | steps | "
+                   "E(end) / E(0) | largest energy gain in a step / E(0) | wall (s) |")
+        out.append("|" + "---|" * 18)
+    def material(r):
+        p = r["params"]
+        return (p.get("model"), p["G"], p.get("nu_s"), p.get("lam"))
+
     for i, r in enumerate(rows):
+        # the reference of a time-step row: the smallest step of the same material
+        ref = next((q for q in rows if q["id"].endswith("fixed100") and
+                    material(q) == material(r)), None) \
+            if table in ("fsi2-dt", "free-dt") else None
         p = r["params"]
         time = "%.1f / %.1f" % (r["wall"], r["cpu"])
         newton = "%s / %s" % (g(r, "newton_mean", "%.2f"), g(r, "newton_max", "%d"))
@@ -581,13 +590,14 @@ def render_rows(rows, table):
             nu = 1.0 / p["Re"]
             body = "disk ref. %d" % p["ref"] if r["scene"] == "disk" else \
                 "beam h=%g / %d cells" % (p["h"], p["ny"])
-            out.append("| %d | %s | %s | %g | %g | %g | %g | %.4g | %s | %.3g | %s | %.2g | %s "
-                       "| %s | %s | %s | %.1f |" % (
+            out.append("| %d | %s | %s | %g | %g | %g | %g | %.4g | %s | %.3g | %s | %.3g | %.4g "
+                       "| %s | %s | %s | %s | %.1f |" % (
                            i + 1, r["id"] + ("" if p.get("limit") is not None or
                                              p["stress"] == "false" else " (check on)"),
                            body, p["G"], p["rho"], p["Re"], p["dt"], h,
                            "%.4g" % hs if hs else "-", nu * p["dt"] / h ** 2,
                            "%.3g" % (nu * p["dt"] / (p["rho"] * hs ** 2)) if hs else "-",
+                           p["G"] * p["dt"] ** 2 / (p["rho"] * h ** 2),
                            stress_number(nu, p["dt"], p["rho"], h, p["G"]) if
                            p["stress"] == "true" else float("nan"),
                            outcome(r), g(r, "steps", "%d"), g(r, "E_ratio", "%.3g"),
@@ -629,6 +639,16 @@ def render(output):
     commits = sorted(set(r["commit"] for r in rows))
     parts = [INTRO.format(commit=", ".join(commits), machine=machine(), n=len(rows),
                           cpu=sum(r["cpu"] for r in rows))]
+    for what, sel in (("with the checks on", [r for r in rows if r["table"] != "limit" or
+                                               r["params"].get("limit") is None]),
+                      ("with the fluid-stress check disabled (the limit table)",
+                       [r for r in rows if r["table"] == "limit" and
+                        r["params"].get("limit") is not None])):
+        parts.append("Runs %s: %d; %d completed, %d input errors (exit 1), %d numerical "
+                     "failures (exit 2), %d silent garbage.\n\n" % (
+                         what, len(sel), sum(r["code"] == 0 and not r["garbage"] for r in sel),
+                         sum(r["code"] == 1 for r in sel), sum(r["code"] == 2 for r in sel),
+                         sum(r["garbage"] for r in sel)))
     for table in ("fsi2", "fsi2-dt", "free", "free-dt", "limit"):
         sel = [r for r in rows if r["table"] == table]
         if sel:
