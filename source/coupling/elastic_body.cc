@@ -4,7 +4,9 @@
 #include <fdas/core/input_error.h>
 #include <fdas/coupling/elastic_body.h>
 
+#include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace fdas
@@ -31,7 +33,20 @@ namespace fdas
         "Include the viscous stress of the fictitious fluid inside the solid, "
         "pulled back to the reference configuration, in the solid sub-problem "
         "(the seed paper's Eq. 13); false leaves it out (to measure its "
-        "effect; it is 1/Re times the solid's strain rate).");
+        "effect; it is 1/Re times the solid's strain rate). The term is "
+        "explicit and anti-dissipative: see 'Fluid stress limit'.");
+      prm.declare_entry(
+        "Fluid stress limit",
+        "0.4",
+        Patterns::Double(0),
+        "Bound on beta = nu dt / (rho_r h^2 + G dt^2) (nu = 1/Re, h the fluid "
+        "grid spacing, G the smallest shear modulus) with 'Fluid stress = "
+        "true': the explicit fictitious-fluid stress hands energy back to the "
+        "solid; measured, every run up to beta = 0.44 was stable and stiff "
+        "beams blew up from 0.5 on (doc/stability.md). A fixed step above the "
+        "bound is an input error, "
+        "a CFL-controlled step above it stops the run before it is taken; 0 "
+        "disables the check.");
     }
 
 
@@ -41,7 +56,60 @@ namespace fdas
                                        const std::string &p)
     {
       this->parse_common_parameters(prm, p);
-      with_fluid_stress = prm.get_bool("Fluid stress");
+      with_fluid_stress  = prm.get_bool("Fluid stress");
+      fluid_stress_limit = prm.get_double("Fluid stress limit");
+    }
+
+
+    template <int dim>
+    double
+    ElasticBody<dim>::fluid_stress_number(
+      const Fluid::NavierStokesSolver<dim> &fluid,
+      const double                          dt) const
+    {
+      const double h = fluid.grid().h(), nu = 1. / fluid.reynolds_number();
+      return nu * dt /
+             (body.density_ratio() * h * h + min_shear_modulus * dt * dt);
+    }
+
+
+    template <int dim>
+    std::string
+    ElasticBody<dim>::fluid_stress_diagnosis(
+      const Fluid::NavierStokesSolver<dim> &fluid,
+      const double                          dt) const
+    {
+      const double beta = fluid_stress_number(fluid, dt);
+      if (!with_fluid_stress || fluid_stress_limit == 0 ||
+          beta <= fluid_stress_limit)
+        return "";
+      // beta <= limit for dt <= dt_1 or dt >= dt_2, the roots of
+      // limit (rho_r h^2 + G dt^2) = nu dt.
+      const double h = fluid.grid().h(), nu = 1. / fluid.reynolds_number();
+      const double c = fluid_stress_limit * body.density_ratio() * h * h,
+                   a = fluid_stress_limit * min_shear_modulus;
+      const double       root = std::sqrt(std::max(0.0, nu * nu - 4 * a * c));
+      const double       dt_1 = 2 * c / (nu + root);
+      std::ostringstream s;
+      s << std::setprecision(4)
+        << "the fictitious fluid's viscous stress in the solid sub-problem is "
+           "explicit and anti-dissipative, and with nu = 1/Re = "
+        << nu << ", dt = " << dt << ", fluid grid spacing h = " << h
+        << ", rho_r = " << body.density_ratio()
+        << " and smallest shear modulus G = " << min_shear_modulus
+        << " its stability number beta = nu dt / (rho_r h^2 + G dt^2) = "
+        << beta << " exceeds 'Solid/Immersed body/Fluid stress limit' = "
+        << fluid_stress_limit
+        << " (stiff beams blew up from 0.5 on, doc/stability.md). Set "
+           "'Solid/Immersed body/Fluid stress = false' (the term is 1/Re times "
+           "the solid's strain rate), or keep the step below "
+        << dt_1;
+      if (a > 0)
+        s << " or above " << (nu + root) / (2 * a)
+          << " (where the solid's stiffness G dt^2 dominates, a smaller step "
+             "makes it worse)";
+      s << '.';
+      return s.str();
     }
 
 
@@ -60,19 +128,37 @@ namespace fdas
           "paper (Eq. 13), whose inertia is the implicit one; set "
           "'Time integrator = implicit' (got '" +
             body.integrator_name() + "')");
-      // Markers farther apart than 2 h let fluid through between them.
-      const double h = fluid.grid().h();
-      if (body.maximal_edge_length() > 2 * h)
+      // Markers farther apart than 2 h let fluid through between them, and so
+      // do markers as far apart as the kernel's support: the grid points
+      // midway get no weight from either (the linear hat at exactly 2 h: the
+      // FSI2 bar with two cells across blew up within 100 steps). The
+      // tolerance absorbs round-off in the vertex coordinates (0.1 = 2.0 -
+      // 1.9).
+      const double h = fluid.grid().h(), edge = body.maximal_edge_length(),
+                   support = 2 * this->kernel_reach(fluid);
+      if (edge > 2 * h * (1 + 1e-10) || edge >= support * (1 - 1e-10))
         {
+          const bool         gap = edge <= 2 * h * (1 + 1e-10);
           std::ostringstream s;
-          s << std::setprecision(4) << "the solid's longest cell edge ("
-            << body.maximal_edge_length()
-            << ") is more than twice the fluid grid spacing h = " << h
-            << ": its vertices, the markers of the multiplier, are so far "
-               "apart that fluid passes between them. Refine the solid mesh "
-               "to cells of at most "
-            << 2 * h
-            << " or refine the fluid grid ('Fluid/Grid/Cells along x').";
+          s << std::setprecision(4) << "the solid's longest cell edge (" << edge
+            << ") is "
+            << (gap ? "as long as the support of the '" + this->kernel +
+                        "' kernel, 2 h with the fluid grid spacing h = " :
+                      "more than twice the fluid grid spacing h = ")
+            << h
+            << (gap ? ": the grid points midway between two of its vertices, "
+                      "the markers of the multiplier, get no weight from "
+                      "either, and fluid passes between them. Refine the "
+                      "solid mesh to cells shorter than " :
+                      ": its vertices, the markers of the multiplier, are so "
+                      "far apart that fluid passes between them. Refine the "
+                      "solid mesh to cells of at most ")
+            << std::min(2 * h, support)
+            << (gap ? ", use a coarser fluid grid ('Fluid/Grid/Cells along "
+                      "x') or a kernel of wider support ('Coupling/Delta "
+                      "kernel = smoothed 2-point')." :
+                      " or use a coarser fluid grid ('Fluid/Grid/Cells along "
+                      "x').");
           throw InputError("Solid/Geometry", s.str());
         }
       std::vector<Point<dim>> x;
@@ -93,6 +179,24 @@ namespace fdas
       this->check_marker_density(fluid, "Solid/Geometry", advice.str());
       center = Point<dim>(body.center_of_mass());
       body.set_step_hook(this);
+
+      // The softest material of the mesh bounds the stability number of the
+      // explicit fictitious-fluid stress (fluid_stress_number()).
+      min_shear_modulus = std::numeric_limits<double>::max();
+      for (const auto &cell : body.get_dof_handler().active_cell_iterators())
+        if (cell->is_locally_owned())
+          min_shear_modulus =
+            std::min(min_shear_modulus,
+                     body.material_model().shear_modulus(cell->material_id()));
+      min_shear_modulus =
+        Utilities::MPI::min(min_shear_modulus, fluid.communicator());
+      if (fluid.cfl_number() == 0)
+        {
+          const std::string why =
+            fluid_stress_diagnosis(fluid, fluid.maximum_time_step());
+          if (!why.empty())
+            throw InputError("Solid/Immersed body/Fluid stress", why);
+        }
     }
 
 
@@ -127,6 +231,13 @@ namespace fdas
                               const unsigned int                    step,
                               const double                          dt)
     {
+      // A CFL-controlled step may leave the stable range of the explicit
+      // fictitious-fluid stress (a fixed one was checked in setup()).
+      const std::string why = fluid_stress_diagnosis(fluid, dt);
+      if (!why.empty())
+        throw NumericalError(step,
+                             fluid.time(),
+                             "body '" + this->body_name + "': " + why);
       step_fluid  = &fluid;
       step_number = step;
       try
