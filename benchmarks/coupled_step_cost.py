@@ -11,7 +11,8 @@ and weights, interpolation, spreading; the multiplier update is the rest of the
 the bar 350 x 20 (cells of h: the paper's 210 x 12 would be 1.67 h, marker density
 2.8, which the direct forcing cannot take), started with the tip kick so that the bar
 moves from the first step),
-the 3D flag at this project's default resolution (128 x 128 x 32, 80 x 2 x 10) and at
+the 3D flag at a coarse resolution (128 x 128 x 32, 80 x 2 x 10; the shipped scene is
+192 x 192 x 48, 160 x 2 x 16) and at
 the paper's (512 x 512 x 128, 80 x 4 x 80; a few steps only).
 
 Part 2, linear solver: the solid sub-problem alone per step for each linear solver and
@@ -23,7 +24,7 @@ grid but for the step size).
 Every run is saved to build/bench-scratch/cost_<case>.json; --render-only rewrites the
 doc from them (and appends benchmarks/coupled_performance_discussion.md). Usage:
   /usr/bin/python3 benchmarks/coupled_step_cost.py [--only case1,case2] [--render-only]
-Cases: fsi2_paper, flag_default, flag_paper, and solver_<mesh>_<variant> with mesh in
+Cases: fsi2_paper, flag_coarse, flag_paper, and solver_<mesh>_<variant> with mesh in
 fsi2bar, flag, plate and variant in direct-newton, direct-whenslow, direct-everystep,
 cgamg-everystep, gmresamg-everystep, cgjacobi-newton, gmresilu-everystep."""
 import argparse
@@ -153,7 +154,7 @@ def scenes():
     s = {
         "fsi2_paper": (fsi2(1100, 350, 20, FSI2_PAPER_END, 0.002),
                        "FSI2, D/h = 100 (1100 x 410), bar 350 x 20, CFL 0.4 (dt <= 0.002)"),
-        "flag_default": (flag(128, 80, 2, 10, 1.0),
+        "flag_coarse": (flag(128, 80, 2, 10, 1.0),
                          "flag, 128 x 128 x 32, plate 80 x 2 x 10"),
         "flag_paper": (flag(512, 80, 4, 80, 0.02),
                        "flag, 512 x 512 x 128, plate 80 x 4 x 80 (dt <= 0.02 by CFL 0.4)"),
@@ -247,7 +248,7 @@ def targets(rows):
                      hours * 60 / 30) if hours > 0.5 else
                  "- FSI2 at the paper's resolution to t = 150 in under 30 minutes: met "
                  "(%.1f hours projected)." % hours)
-    for case in ("fsi2_paper", "flag_default", "flag_paper"):
+    for case in ("fsi2_paper", "flag_coarse", "flag_paper"):
         r = rows.get(case)
         if not r or not step_parts(r):
             continue
@@ -292,7 +293,7 @@ def render():
          "coupling layer | of it: exchange + weights | interpolation | spreading | "
          "coupling share | total CPU (s) |",
          "|" + "---|" * 18]
-    for case in ("fsi2_paper", "flag_default", "flag_paper"):
+    for case in ("fsi2_paper", "flag_coarse", "flag_paper"):
         r = rows.get(case)
         if not r:
             L.append("| %s | not run |" % case)
