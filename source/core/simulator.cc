@@ -630,8 +630,8 @@ namespace fdas
                 t.spreading += bt.spreading;
               }
             pcout << "coupling: marker exchange (search, weights) " << t.reinit
-                  << " s, interpolation " << t.interpolation
-                  << " s, spreading " << t.spreading << " s\n";
+                  << " s, interpolation " << t.interpolation << " s, spreading "
+                  << t.spreading << " s\n";
           }
         timer.print_summary();
       }
