@@ -5,7 +5,9 @@ import subprocess
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FDAS = os.path.join(ROOT, "build", "fdas")
+# FDAS_BINARY runs a copy of fdas (with its libfdas.so beside it), so that a long
+# run survives rebuilding build/ while it goes on.
+FDAS = os.environ.get("FDAS_BINARY", os.path.join(ROOT, "build", "fdas"))
 SCRATCH = os.path.join(ROOT, "build", "bench-scratch")
 
 RESULT_RE = re.compile(
@@ -43,6 +45,8 @@ def run_fdas_timed(prm_text, tag, ranks=1, extra_env=None, ok_codes=(0,)):
     env = dict(os.environ)
     env.update({"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
                 "OMP_NUM_THREADS": "1"})
+    if "FDAS_BINARY" in os.environ:
+        env["LD_LIBRARY_PATH"] = os.path.dirname(os.path.abspath(FDAS))
     if extra_env:
         env.update(extra_env)
     if ranks > 1:

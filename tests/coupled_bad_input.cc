@@ -6,7 +6,8 @@
 // the grid points midway between markers unseen), with markers that crowd
 // their weights onto the kernel (marker density 2 or more: the direct forcing
 // over-corrects), a clamp region that holds no vertex, a time integrator other
-// than the coupled scheme's, a rigid body with the elastic body's name. A body
+// than the coupled scheme's, a rigid body with the elastic body's name; a
+// second solid's mistakes name its subsection 'Solid 2'. A body
 // that leaves the grid during the run is a numerical failure (exit code 2)
 // naming the body, the step and the time.
 #include <deal.II/base/mpi.h>
@@ -158,6 +159,42 @@ main(int argc, char **argv)
           " subsection Body 1\n  set Name = solid\n  set Center = 3.3, 1\n"
           "  set Radius = 0.3\n end\nend\n"),
     "Solid/Immersed body/Name");
+
+  // A second solid ('Number of solids = 2', subsection 'Solid 2'): its
+  // mistakes name its own subsection.
+  const auto second = [&](const std::string &center,
+                          const std::string &name,
+                          const std::string &more = "") {
+    return scene("1, 1",
+                 2,
+                 "set Number of solids = 2\nsubsection Solid 2\n" + more +
+                   " subsection Geometry\n  set Model name = ball\n"
+                   "  subsection ball\n   set Center = " +
+                   center +
+                   "\n   set Radius = 0.3\n   set Global refinements = 2\n"
+                   "  end\n end\n subsection Immersed body\n  set Name = " +
+                   name + "\n end\nend\n");
+  };
+  check(run("two solids", second("3, 1", "second"), message) == 0,
+        "a valid scene with two solids runs",
+        message);
+  expect_input_error("two solids of the same name",
+                     second("3, 1", "solid"),
+                     "Solid 2/Immersed body/Name");
+  expect_input_error("the second solid outside the grid",
+                     second("5, 1", "second"),
+                     "Solid 2/Geometry");
+  expect_input_error("the second solid without mass",
+                     second("3, 1", "second", " set Density ratio = 0\n"),
+                     "Solid 2/Density ratio");
+  expect_input_error("the second solid with another time integrator",
+                     second("3, 1",
+                            "second",
+                            " set Time integrator = newmark\n"),
+                     "Solid 2/Time integrator");
+  expect_input_error("a 'Solid 2' subsection in a scene of one solid",
+                     scene("2, 1", 2, "subsection Solid 2\nend\n"),
+                     "Solid 2");
 
   // A heavy body thrown at the wall y = 0 (the fluid hardly slows it): its
   // markers reach the ghost layer within some steps.

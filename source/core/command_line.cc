@@ -58,6 +58,20 @@ namespace fdas
           }
       while (!out.empty() && (out.back() == '-' || out.back() == ' '))
         out.pop_back();
+      // The numbered subsections exist only as many times as the scene says.
+      const std::string missing = "no such subsection to be entered: ";
+      const auto        m       = out.find(missing);
+      if (m != std::string::npos)
+        {
+          const std::string name = out.substr(m + missing.size());
+          if (name.rfind("Solid ", 0) == 0)
+            out += "; a scene with more than one solid says how many with "
+                   "the top-level 'Number of solids' (subsections 'Solid', "
+                   "'Solid 2', ...)";
+          else if (name.rfind("Body ", 0) == 0)
+            out += "; rigid bodies 'Body 1' ... 'Body N' need 'Rigid "
+                   "bodies/Number of bodies = N'";
+        }
       return out;
     }
 
@@ -95,10 +109,12 @@ namespace fdas
 
     template <int dim>
     void
-    run_scene(const std::string &file, const unsigned int n_rigid_bodies)
+    run_scene(const std::string &file,
+              const unsigned int n_rigid_bodies,
+              const unsigned int n_solids)
     {
       dealii::ParameterHandler prm;
-      Simulator<dim>::declare_parameters(prm, n_rigid_bodies);
+      Simulator<dim>::declare_parameters(prm, n_rigid_bodies, n_solids);
       prm.parse_input(file);
       Simulator<dim> simulator(MPI_COMM_WORLD, prm);
       simulator.run();
@@ -144,12 +160,16 @@ namespace fdas
             "(command line)",
             "cannot open the parameter file '" + arg +
               "'; give the path of a .prm file, e.g. prm/quickstart.prm");
-        // First pass reads only the dimension and how many rigid-body
-        // subsections to declare; the second checks everything.
+        // First pass reads only the dimension and how many rigid-body and
+        // solid subsections to declare; the second checks everything.
         dealii::ParameterHandler dim_prm;
         dim_prm.declare_entry("Dimension",
                               "2",
                               dealii::Patterns::Integer(2, 3),
+                              "");
+        dim_prm.declare_entry("Number of solids",
+                              "1",
+                              dealii::Patterns::Integer(1),
                               "");
         dim_prm.enter_subsection("Rigid bodies");
         dim_prm.declare_entry("Number of bodies",
@@ -161,10 +181,11 @@ namespace fdas
         dim_prm.enter_subsection("Rigid bodies");
         const unsigned int n_rigid = dim_prm.get_integer("Number of bodies");
         dim_prm.leave_subsection();
+        const unsigned int n_solids = dim_prm.get_integer("Number of solids");
         if (dim_prm.get_integer("Dimension") == 2)
-          run_scene<2>(arg, n_rigid);
+          run_scene<2>(arg, n_rigid, n_solids);
         else
-          run_scene<3>(arg, n_rigid);
+          run_scene<3>(arg, n_rigid, n_solids);
       }
     catch (const InputError &e)
       {

@@ -15,9 +15,17 @@ namespace fdas
   using namespace dealii;
 
   template <int dim>
+  std::string
+  Simulator<dim>::solid_section(const unsigned int i)
+  {
+    return i == 0 ? std::string("Solid") : "Solid " + std::to_string(i + 1);
+  }
+
+  template <int dim>
   void
   Simulator<dim>::declare_parameters(ParameterHandler  &prm,
-                                     const unsigned int n_rigid_bodies)
+                                     const unsigned int n_rigid_bodies,
+                                     const unsigned int n_solids)
   {
     prm.declare_entry("Dimension",
                       "2",
@@ -38,7 +46,17 @@ namespace fdas
     prm.declare_entry("Enable solid",
                       "true",
                       Patterns::Bool(),
-                      "Build the elastic solid (subsection Solid).");
+                      "Build the elastic solid (subsection Solid) and any "
+                      "further solids ('Number of solids').");
+    prm.declare_entry(
+      "Number of solids",
+      "1",
+      Patterns::Integer(1),
+      "Elastic solids of the scene (with 'Enable solid'): the first is "
+      "described in subsection 'Solid', the others in 'Solid 2' ... 'Solid "
+      "N', each with every entry of 'Solid' (this listing shows 'Solid' "
+      "only). With several, each one's 'Immersed body/Name' labels its "
+      "statistics columns and output files, in the fluid and in vacuum.");
     prm.declare_entry(
       "Enable fluid",
       "false",
@@ -84,12 +102,16 @@ namespace fdas
                       "Print a progress line every N steps.");
     prm.leave_subsection();
 
-    Solid::SolidBody<dim>::declare_parameters(prm);
-    prm.enter_subsection("Solid");
-    prm.enter_subsection("Immersed body");
-    Coupling::ElasticBody<dim>::declare_parameters(prm);
-    prm.leave_subsection();
-    prm.leave_subsection();
+    for (unsigned int i = 0; i < std::max(n_solids, 1u); ++i)
+      {
+        Solid::SolidBody<dim>::declare_parameters(prm, solid_section(i));
+        prm.enter_subsection(solid_section(i));
+        prm.enter_subsection("Immersed body");
+        Coupling::ElasticBody<dim>::declare_parameters(
+          prm, i == 0 ? std::string("solid") : "solid" + std::to_string(i + 1));
+        prm.leave_subsection();
+        prm.leave_subsection();
+      }
 
     Fluid::NavierStokesSolver<dim>::declare_parameters(prm);
     prm.enter_subsection("Fluid");
@@ -202,11 +224,33 @@ namespace fdas
     step_size = dt;
 
     if (want_solid)
-      {
-        solid_body = std::make_unique<Solid::SolidBody<dim>>(comm, pcout);
-        solid_body->parse_parameters(prm);
-        solid_body->set_gravity(gravity);
-      }
+      for (int i = 0; i < prm.get_integer("Number of solids"); ++i)
+        {
+          const std::string section = solid_section(i);
+          auto solid = std::make_unique<Solid::SolidBody<dim>>(comm, pcout);
+          try
+            {
+              solid->parse_parameters(prm, section);
+            }
+          catch (const InputError &e)
+            {
+              throw e.in_section("Solid", section);
+            }
+          solid->set_gravity(gravity);
+          prm.enter_subsection(section);
+          prm.enter_subsection("Immersed body");
+          solid->set_name(prm.get("Name"));
+          prm.leave_subsection();
+          prm.leave_subsection();
+          for (const auto &other : solid_bodies)
+            if (other->name() == solid->name())
+              throw InputError(section + "/Immersed body/Name",
+                               "'" + solid->name() +
+                                 "' is also the name of another solid; "
+                                 "names label the statistics columns and "
+                                 "output files of each solid");
+          solid_bodies.push_back(std::move(solid));
+        }
 
     prm.enter_subsection("Rigid bodies");
     const unsigned int n_bodies = prm.get_integer("Number of bodies");
@@ -285,13 +329,13 @@ namespace fdas
             prm.leave_subsection();
           }
         prm.leave_subsection();
-        if (solid_body)
+        for (unsigned int i = 0; i < solid_bodies.size(); ++i)
           {
-            prm.enter_subsection("Solid");
+            prm.enter_subsection(solid_section(i));
             prm.enter_subsection("Immersed body");
             auto body =
-              std::make_unique<Coupling::ElasticBody<dim>>(*solid_body);
-            body->parse_parameters(prm, "Solid/Immersed body");
+              std::make_unique<Coupling::ElasticBody<dim>>(*solid_bodies[i]);
+            body->parse_parameters(prm, solid_section(i) + "/Immersed body");
             bodies.push_back(std::move(body));
             prm.leave_subsection();
             prm.leave_subsection();
@@ -299,14 +343,13 @@ namespace fdas
         for (unsigned int b = 0; b < bodies.size(); ++b)
           for (unsigned int o = 0; o < b; ++o)
             if (bodies[o]->name() == bodies[b]->name())
-              throw InputError(b < n_bodies ?
-                                 "Rigid bodies/Body " + std::to_string(b + 1) +
-                                   "/Name" :
-                                 std::string("Solid/Immersed body/Name"),
-                               "'" + bodies[b]->name() +
-                                 "' is also the name of body " +
-                                 std::to_string(o + 1) +
-                                 "; names label the statistics columns");
+              throw InputError(
+                b < n_bodies ?
+                  "Rigid bodies/Body " + std::to_string(b + 1) + "/Name" :
+                  solid_section(b - n_bodies) + "/Immersed body/Name",
+                "'" + bodies[b]->name() + "' is also the name of body " +
+                  std::to_string(o + 1) +
+                  "; names label the statistics columns");
       }
 
     prm.enter_subsection("Postprocess");
@@ -344,11 +387,12 @@ namespace fdas
     pcout << "fdas: " << dim << "D scene, "
           << Utilities::MPI::n_mpi_processes(mpi_communicator)
           << " MPI rank(s)\n";
-    if (solid_body)
-      pcout << "  solid: " << solid_body->n_cells() << " cells, "
-            << solid_body->n_dofs() << " dofs; " << solid_body->description()
-            << '\n';
-    else
+    for (const auto &solid : solid_bodies)
+      pcout << "  solid"
+            << (solid_bodies.size() > 1 ? " '" + solid->name() + "'" : "")
+            << ": " << solid->n_cells() << " cells, " << solid->n_dofs()
+            << " dofs; " << solid->description() << '\n';
+    if (solid_bodies.empty())
       pcout << "  solid: none\n";
     if (fluid_solver)
       {
@@ -384,7 +428,7 @@ namespace fdas
     pcout << "  gravity: "
           << (gravity.norm() > 0 ?
                 (fluid_solver ?
-                   (solid_body ?
+                   (!solid_bodies.empty() ?
                       "on the solid's excess mass (rho_r - 1); the fluid's "
                       "weight is absorbed in the pressure" :
                       "absorbed in the pressure (fluid of constant density)") :
@@ -428,8 +472,15 @@ namespace fdas
   {
     {
       TimerOutput::Scope t(timer, "setup");
-      if (solid_body)
-        solid_body->setup();
+      for (unsigned int i = 0; i < solid_bodies.size(); ++i)
+        try
+          {
+            solid_bodies[i]->setup();
+          }
+        catch (const InputError &e)
+          {
+            throw e.in_section("Solid", solid_section(i));
+          }
       // Bodies check themselves against the grid (the elastic one needs its
       // mesh).
       for (auto &b : bodies)
@@ -517,8 +568,9 @@ namespace fdas
     if (fluid_solver)
       for (auto &b : bodies)
         b->advance(*fluid_solver, current_step, dt);
-    else if (solid_body)
-      solid_body->advance(current_step, current_step * dt, dt);
+    else
+      for (auto &solid : solid_bodies)
+        solid->advance(current_step, current_step * dt, dt);
   }
 
 
@@ -568,8 +620,13 @@ namespace fdas
           pcout << "  CFL " << std::setw(6) << std::setprecision(3)
                 << fluid_solver->cfl() << "  div " << std::setw(9)
                 << std::setprecision(2) << fluid_solver->relative_divergence();
-        if (solid_body)
-          pcout << "  Newton " << solid_body->last_newton_iterations();
+        if (!solid_bodies.empty())
+          {
+            unsigned int newton = 0;
+            for (const auto &solid : solid_bodies)
+              newton = std::max(newton, solid->last_newton_iterations());
+            pcout << "  Newton " << newton;
+          }
         pcout << "  wall " << std::setprecision(3) << elapsed << " s  ETA "
               << eta << " s" << std::endl;
       }
@@ -597,13 +654,15 @@ namespace fdas
       }
     if (!quiet)
       {
-        if (solid_body)
+        for (const auto &solid : solid_bodies)
           {
-            const auto &ls = solid_body->linear_solver();
-            pcout << "\nsolid: " << solid_body->newton_solver().total_iterations
+            const auto &ls = solid->linear_solver();
+            pcout << "\nsolid"
+                  << (solid_bodies.size() > 1 ? " '" + solid->name() + "'" : "")
+                  << ": " << solid->newton_solver().total_iterations
                   << " Newton iterations in " << n_steps << " steps ("
-                  << solid_body->newton_solver().n_tangents
-                  << " tangents); assembly " << solid_body->assembly_time
+                  << solid->newton_solver().n_tangents
+                  << " tangents); assembly " << solid->assembly_time
                   << " s, linear solver '" << ls.method() << "' "
                   << ls.setup_time + ls.solve_time << " s (setup "
                   << ls.setup_time << " s";
@@ -613,7 +672,8 @@ namespace fdas
             for (const auto &b : bodies)
               if (const auto *e =
                     dynamic_cast<const Coupling::ElasticBody<dim> *>(b.get()))
-                pcout << "; coupling terms " << e->step_terms_time() << " s";
+                if (&e->solid() == solid.get())
+                  pcout << "; coupling terms " << e->step_terms_time() << " s";
             pcout << "\n";
           }
         if (fluid_solver)

@@ -23,9 +23,10 @@ namespace fdas
 
     template <int dim>
     void
-    ElasticBody<dim>::declare_parameters(ParameterHandler &prm)
+    ElasticBody<dim>::declare_parameters(ParameterHandler  &prm,
+                                         const std::string &default_name)
     {
-      ImmersedBody<dim>::declare_common_parameters(prm, "solid");
+      ImmersedBody<dim>::declare_common_parameters(prm, default_name);
       prm.declare_entry(
         "Fluid stress",
         "true",
@@ -56,6 +57,7 @@ namespace fdas
                                        const std::string &p)
     {
       this->parse_common_parameters(prm, p);
+      solid_section      = p.substr(0, p.rfind('/'));
       with_fluid_stress  = prm.get_bool("Fluid stress");
       fluid_stress_limit = prm.get_double("Fluid stress limit");
     }
@@ -123,7 +125,7 @@ namespace fdas
       if (body.time_integrator().scheme() !=
           Solid::TimeIntegrator::Scheme::implicit)
         throw InputError(
-          "Solid/Time integrator",
+          solid_section + "/Time integrator",
           "a solid in the fluid is advanced by the coupled scheme of the seed "
           "paper (Eq. 13), whose inertia is the implicit one; set "
           "'Time integrator = implicit' (got '" +
@@ -159,14 +161,14 @@ namespace fdas
                       "kernel = smoothed 2-point')." :
                       " or use a coarser fluid grid ('Fluid/Grid/Cells along "
                       "x').");
-          throw InputError("Solid/Geometry", s.str());
+          throw InputError(solid_section + "/Geometry", s.str());
         }
       std::vector<Point<dim>> x;
       std::vector<double>     w;
       body.vertex_positions(x);
       body.vertex_weights(w);
       this->set_markers(fluid, std::move(x), std::move(w));
-      this->check_inside_grid(fluid, "Solid/Geometry");
+      this->check_inside_grid(fluid, solid_section + "/Geometry");
       // A 2D vertex carries (edge / h)^2 of the grid's weight: cells more
       // than about 1.4 h (2D) or 1.26 h (3D) long over-correct.
       std::ostringstream advice;
@@ -174,9 +176,13 @@ namespace fdas
              << body.maximal_edge_length() << " against the fluid grid spacing "
              << h
              << "; refine the solid mesh to cells of about h or less, or "
-                "choose a wider kernel ('Solid/Immersed body/Delta kernel', "
+                "choose a wider kernel ('"
+             << this->path
+             << "/Delta kernel', "
                 "e.g. 'smoothed 2-point').";
-      this->check_marker_density(fluid, "Solid/Geometry", advice.str());
+      this->check_marker_density(fluid,
+                                 solid_section + "/Geometry",
+                                 advice.str());
       center = Point<dim>(body.center_of_mass());
       body.set_step_hook(this);
 
@@ -195,7 +201,7 @@ namespace fdas
           const std::string why =
             fluid_stress_diagnosis(fluid, fluid.maximum_time_step());
           if (!why.empty())
-            throw InputError("Solid/Immersed body/Fluid stress", why);
+            throw InputError(this->path + "/Fluid stress", why);
         }
     }
 

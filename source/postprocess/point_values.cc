@@ -72,8 +72,24 @@ namespace fdas
       if (sim.solid() == nullptr)
         throw InputError("Postprocess/List of postprocessors",
                          "'point values' needs a solid");
+      // Each point follows the first solid whose reference mesh holds it.
+      owner.clear();
       for (const auto &p : points)
-        sim.solid()->point_displacement(p); // throws if outside the body
+        {
+          unsigned int i = 0;
+          while (i < sim.solids().size() &&
+                 sim.solids()[i]->point_displacement(p).empty())
+            ++i;
+          if (i == sim.solids().size())
+            throw InputError("Postprocess/point values/Points",
+                             "the point (" + short_string(p[0]) + ", " +
+                               short_string(p[1]) +
+                               (dim == 3 ? ", " + short_string(p[2]) : "") +
+                               ") is not inside " +
+                               (sim.solids().size() > 1 ? "any" : "the") +
+                               " solid's reference mesh");
+          owner.push_back(i);
+        }
     }
 
     template <int dim>
@@ -83,7 +99,7 @@ namespace fdas
       const char *axes[] = {"x", "y", "z"};
       for (unsigned int i = 0; i < points.size(); ++i)
         {
-          const auto u = sim.solid()->point_displacement(points[i]);
+          const auto u = sim.solids()[owner[i]]->point_displacement(points[i]);
           for (unsigned int c = 0; c < dim; ++c)
             stats.add_value(std::string("u_") + axes[c] + "(" + names[i] + ")",
                             u[c]);

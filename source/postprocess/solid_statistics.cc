@@ -40,51 +40,60 @@ namespace fdas
     void
     SolidStatistics<dim>::execute(const Simulator<dim> &sim, Statistics &stats)
     {
-      const auto *solid = sim.solid();
-      if (solid == nullptr)
-        return;
-      const Solid::Diagnostics d =
-        Solid::compute_diagnostics(*solid, stress_statistics);
-      stats.add_value("strain_energy", d.strain_energy);
-      stats.add_value("elastic_energy", d.elastic_energy);
-      stats.add_value("kinetic_energy", d.kinetic_energy);
-      const char *axes[] = {"x", "y", "z"};
-      for (unsigned int c = 0; c < dim; ++c)
-        stats.add_value(std::string("com_") + axes[c], d.center_of_mass[c]);
-      for (unsigned int c = 0; c < dim; ++c)
-        stats.add_value(std::string("com_velocity_") + axes[c],
-                        d.com_velocity[c]);
-      if (dim == 2)
-        stats.add_value("angular_velocity", d.angular_velocity[0]);
-      else
-        for (unsigned int k = 0; k < 3; ++k)
-          stats.add_value(std::string("angular_velocity_") + axes[k],
-                          d.angular_velocity[k]);
-      stats.add_value("min_det_F", d.min_J);
-      stats.add_value("max_elastic_strain", d.max_elastic_strain);
-      if (stress_statistics)
+      // One solid keeps the plain column names; with several, each column
+      // carries the solid's name, as the body forces do: drag(NAME).
+      const bool several = sim.solids().size() > 1;
+      for (const auto &solid : sim.solids())
         {
-          stats.add_value("max_stress", d.max_stress);
-          for (unsigned int i = 0; i < dim; ++i)
-            for (unsigned int j = i; j < dim; ++j)
-              stats.add_value(std::string("sigma_") + axes[i] + axes[j],
-                              d.mean_stress[i * dim + j]);
-        }
-      stats.add_value("newton_iterations", solid->last_newton_iterations());
-      stats.add_value("substeps", solid->last_substeps());
+          const std::string suffix =
+            several ? "(" + solid->name() + ")" : std::string();
+          const auto add = [&](const std::string &column, const double v) {
+            stats.add_value(column + suffix, v);
+          };
+          const Solid::Diagnostics d =
+            Solid::compute_diagnostics(*solid, stress_statistics);
+          add("strain_energy", d.strain_energy);
+          add("elastic_energy", d.elastic_energy);
+          add("kinetic_energy", d.kinetic_energy);
+          const char *axes[] = {"x", "y", "z"};
+          for (unsigned int c = 0; c < dim; ++c)
+            add(std::string("com_") + axes[c], d.center_of_mass[c]);
+          for (unsigned int c = 0; c < dim; ++c)
+            add(std::string("com_velocity_") + axes[c], d.com_velocity[c]);
+          if (dim == 2)
+            add("angular_velocity", d.angular_velocity[0]);
+          else
+            for (unsigned int k = 0; k < 3; ++k)
+              add(std::string("angular_velocity_") + axes[k],
+                  d.angular_velocity[k]);
+          add("min_det_F", d.min_J);
+          add("max_elastic_strain", d.max_elastic_strain);
+          if (stress_statistics)
+            {
+              add("max_stress", d.max_stress);
+              for (unsigned int i = 0; i < dim; ++i)
+                for (unsigned int j = i; j < dim; ++j)
+                  add(std::string("sigma_") + axes[i] + axes[j],
+                      d.mean_stress[i * dim + j]);
+            }
+          add("newton_iterations", solid->last_newton_iterations());
+          add("substeps", solid->last_substeps());
 
-      for (const auto &[name, value] :
-           {std::make_pair("elastic energy", d.elastic_energy),
-            std::make_pair("kinetic energy", d.kinetic_energy)})
-        if (!std::isfinite(value) || value > max_energy)
-          throw NumericalError(
-            sim.step(),
-            sim.time(),
-            std::string("the solid's ") + name + " is " +
-              std::to_string(value) +
-              " (bound 'Maximum energy' = " + std::to_string(max_energy) +
-              "): the run diverges. Reduce 'Time step' or use "
-              "'Solid/Time integrator = implicit'.");
+          for (const auto &[name, value] :
+               {std::make_pair("elastic energy", d.elastic_energy),
+                std::make_pair("kinetic energy", d.kinetic_energy)})
+            if (!std::isfinite(value) || value > max_energy)
+              throw NumericalError(
+                sim.step(),
+                sim.time(),
+                (several ? std::string("the ") + name + " of solid '" +
+                             solid->name() + "'" :
+                           std::string("the solid's ") + name) +
+                  " is " + std::to_string(value) +
+                  " (bound 'Maximum energy' = " + std::to_string(max_energy) +
+                  "): the run diverges. Reduce 'Time step' or use "
+                  "'Solid/Time integrator = implicit'.");
+        }
     }
 
     template class SolidStatistics<2>;

@@ -37,17 +37,25 @@ namespace fdas
       if (sim.time() + eps < next_time && !sim.is_last_step())
         return;
       next_time = sim.time() + interval;
-      if (sim.solid() != nullptr)
+      // One solid writes solid.pvd; several write solid_NAME.pvd each.
+      const auto &solids = sim.solids();
+      records.resize(solids.size());
+      for (unsigned int i = 0; i < solids.size(); ++i)
         {
-          sim.solid()->write_output(sim.output_directory(), index, sim.time());
-          records.emplace_back(sim.time(),
-                               "solid_" +
-                                 dealii::Utilities::int_to_string(index, 5) +
-                                 ".pvtu");
+          const std::string base =
+            solids.size() > 1 ? "solid_" + solids[i]->name() : "solid";
+          solids[i]->write_output(sim.output_directory(),
+                                  base,
+                                  index,
+                                  sim.time());
+          records[i].emplace_back(sim.time(),
+                                  base + "_" +
+                                    dealii::Utilities::int_to_string(index, 5) +
+                                    ".pvtu");
           if (sim.is_root())
             {
-              std::ofstream pvd(sim.output_directory() + "/solid.pvd");
-              dealii::DataOutBase::write_pvd_record(pvd, records);
+              std::ofstream pvd(sim.output_directory() + "/" + base + ".pvd");
+              dealii::DataOutBase::write_pvd_record(pvd, records[i]);
             }
         }
       ++index;
@@ -58,6 +66,8 @@ namespace fdas
   } // namespace Postprocess
 } // namespace fdas
 
-FDAS_REGISTER_POSTPROCESSOR(fdas::Postprocess::Visualization,
-                            "visualization",
-                            "ParaView files (solid.pvd) of the deformed solid")
+FDAS_REGISTER_POSTPROCESSOR(
+  fdas::Postprocess::Visualization,
+  "visualization",
+  "ParaView files (solid.pvd; solid_NAME.pvd for each of "
+  "several solids) of the deformed solids")

@@ -45,9 +45,10 @@ namespace fdas
 
     template <int dim>
     void
-    SolidBody<dim>::declare_parameters(ParameterHandler &prm)
+    SolidBody<dim>::declare_parameters(ParameterHandler  &prm,
+                                       const std::string &section)
     {
-      prm.enter_subsection("Solid");
+      prm.enter_subsection(section);
       {
         prm.declare_entry(
           "Time integrator",
@@ -166,9 +167,10 @@ namespace fdas
 
     template <int dim>
     void
-    SolidBody<dim>::parse_parameters(ParameterHandler &prm)
+    SolidBody<dim>::parse_parameters(ParameterHandler  &prm,
+                                     const std::string &section)
     {
-      prm.enter_subsection("Solid");
+      prm.enter_subsection(section);
       {
         scheme = TimeIntegrator::scheme_of(prm.get("Time integrator"));
         rho_r  = prm.get_double("Density ratio");
@@ -1283,11 +1285,7 @@ namespace fdas
         }
       Utilities::MPI::sum(value, mpi_communicator, value);
       if (value[dim] < 0.5)
-        throw InputError("Postprocess/point values/Points",
-                         "the point (" + short_string(X[0]) + ", " +
-                           short_string(X[1]) +
-                           (dim == 3 ? ", " + short_string(X[2]) : "") +
-                           ") is not inside the solid's reference mesh");
+        return {};
       // A point on a face shared by cells of two ranks is counted twice.
       for (unsigned int c = 0; c < dim; ++c)
         value[c] /= value[dim];
@@ -1298,6 +1296,7 @@ namespace fdas
     template <int dim>
     void
     SolidBody<dim>::write_output(const std::string &directory,
+                                 const std::string &basename,
                                  const unsigned int output_index,
                                  const double       time) const
     {
@@ -1357,7 +1356,7 @@ namespace fdas
       flags.time = time;
       data_out.set_flags(flags);
       data_out.write_vtu_with_pvtu_record(
-        directory + "/", "solid", output_index, mpi_communicator, 5, 0);
+        directory + "/", basename, output_index, mpi_communicator, 5, 0);
     }
 
     template class SolidBody<2>;

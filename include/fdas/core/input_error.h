@@ -29,7 +29,23 @@ namespace fdas
     InputError(const std::string &parameter, const std::string &message)
       : std::runtime_error("Input error in parameter '" + parameter +
                            "': " + message)
+      , parameter_path(parameter)
+      , reason(message)
     {}
+
+    /// The same error for a parameter of subsection @p to when it was raised
+    /// for @p from (the plugins of a solid name 'Solid/...'; the second solid
+    /// is 'Solid 2/...'). Other paths are kept.
+    InputError
+    in_section(const std::string &from, const std::string &to) const
+    {
+      if (parameter_path.compare(0, from.size() + 1, from + "/") == 0)
+        return InputError(to + parameter_path.substr(from.size()), reason);
+      return *this;
+    }
+
+  private:
+    std::string parameter_path, reason;
   };
 
   /**

@@ -44,22 +44,34 @@ namespace fdas
 
     /**
      * Declares every parameter of a scene (dimension independent), with
-     * @p n_rigid_bodies subsections 'Rigid bodies/Body N' (the command line
-     * reads 'Number of bodies' first).
+     * @p n_rigid_bodies subsections 'Rigid bodies/Body N' and @p n_solids
+     * subsections 'Solid', 'Solid 2', ..., 'Solid N' (the command line reads
+     * 'Rigid bodies/Number of bodies' and 'Number of solids' first).
      */
     static void
     declare_parameters(dealii::ParameterHandler &prm,
-                       const unsigned int        n_rigid_bodies = 1);
+                       const unsigned int        n_rigid_bodies = 1,
+                       const unsigned int        n_solids       = 1);
+
+    /// The subsection of solid @p i (0-based): "Solid", "Solid 2", ...
+    static std::string
+    solid_section(const unsigned int i);
 
     /// Builds the components, then runs the time loop.
     void
     run();
 
-    /// The solid (null if the scene has none).
+    /// The first solid (null if the scene has none).
     const Solid::SolidBody<dim> *
     solid() const
     {
-      return solid_body.get();
+      return solid_bodies.empty() ? nullptr : solid_bodies.front().get();
+    }
+    /// Every elastic solid of the scene, in the order of their subsections.
+    const std::vector<std::unique_ptr<Solid::SolidBody<dim>>> &
+    solids() const
+    {
+      return solid_bodies;
     }
     /// The fluid solver (null if the scene has none).
     const Fluid::NavierStokesSolver<dim> *
@@ -170,7 +182,7 @@ namespace fdas
     unsigned int               statistics_interval = 1, terminal_interval = 1;
     bool                       quiet = false;
     dealii::Tensor<1, dim>     gravity;
-    std::unique_ptr<Solid::SolidBody<dim>>                    solid_body;
+    std::vector<std::unique_ptr<Solid::SolidBody<dim>>>       solid_bodies;
     std::unique_ptr<Fluid::NavierStokesSolver<dim>>           fluid_solver;
     std::vector<std::unique_ptr<Coupling::ImmersedBody<dim>>> bodies;
     std::string                                               kernel_name;

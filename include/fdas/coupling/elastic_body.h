@@ -44,9 +44,10 @@ namespace fdas
       explicit ElasticBody(Solid::SolidBody<dim> &solid);
 
       /// Declares the subsection "Immersed body" entries (current
-      /// subsection).
+      /// subsection); @p default_name is the default of 'Name'.
       static void
-      declare_parameters(dealii::ParameterHandler &prm);
+      declare_parameters(dealii::ParameterHandler &prm,
+                         const std::string        &default_name = "solid");
 
       /// Reads them; @p path names the subsection in errors.
       void
@@ -142,10 +143,12 @@ namespace fdas
       fluid_stress_diagnosis(const Fluid::NavierStokesSolver<dim> &fluid,
                              const double                          dt) const;
 
-      Solid::SolidBody<dim>                &body;
-      bool                                  with_fluid_stress  = true;
-      double                                fluid_stress_limit = 0.4;
-      double                                min_shear_modulus  = 0;
+      Solid::SolidBody<dim> &body;
+      bool                   with_fluid_stress  = true;
+      double                 fluid_stress_limit = 0.4;
+      double                 min_shear_modulus  = 0;
+      /// The solid's subsection ("Solid", "Solid 2", ...) for error messages.
+      std::string                           solid_section = "Solid";
       MarkerExchange<dim>                   gauss_exchange;
       const Fluid::NavierStokesSolver<dim> *step_fluid  = nullptr;
       unsigned int                          step_number = 0;

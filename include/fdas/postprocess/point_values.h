@@ -36,6 +36,8 @@ namespace fdas
     private:
       std::vector<std::string>        names;
       std::vector<dealii::Point<dim>> points;
+      /// Index of the solid that holds each point.
+      std::vector<unsigned int> owner;
     };
   } // namespace Postprocess
 } // namespace fdas

@@ -31,10 +31,11 @@ namespace fdas
       execute(const Simulator<dim> &simulator, Statistics &statistics) override;
 
     private:
-      double                                      interval  = 0.1;
-      double                                      next_time = 0;
-      unsigned int                                index     = 0;
-      std::vector<std::pair<double, std::string>> records;
+      double       interval  = 0.1;
+      double       next_time = 0;
+      unsigned int index     = 0;
+      /// The .pvd records of each solid.
+      std::vector<std::vector<std::pair<double, std::string>>> records;
     };
   } // namespace Postprocess
 } // namespace fdas

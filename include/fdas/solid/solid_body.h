@@ -54,13 +54,31 @@ namespace fdas
 
       SolidBody(MPI_Comm comm, const dealii::ConditionalOStream &pcout);
 
-      /// Declares the subsection "Solid" with all plugin subsections.
+      /// Declares the subsection @p section ("Solid", or "Solid 2" ... of a
+      /// scene with several solids) with all plugin subsections.
       static void
-      declare_parameters(dealii::ParameterHandler &prm);
+      declare_parameters(dealii::ParameterHandler &prm,
+                         const std::string        &section = "Solid");
 
-      /// Reads "Solid"; checks everything it can without building the mesh.
+      /// Reads @p section; checks everything it can without building the
+      /// mesh. Errors name 'Solid/...' (the caller renames other sections).
       void
-      parse_parameters(dealii::ParameterHandler &prm);
+      parse_parameters(dealii::ParameterHandler &prm,
+                       const std::string        &section = "Solid");
+
+      /// The label of this solid in statistics columns and output files.
+      const std::string &
+      name() const
+      {
+        return the_name;
+      }
+
+      /// Sets the label (the scene's 'Immersed body/Name').
+      void
+      set_name(const std::string &label)
+      {
+        the_name = label;
+      }
 
       /// Sets gravity (acceleration Fr g_hat) for the body force.
       void
@@ -85,13 +103,16 @@ namespace fdas
       void
       advance(const unsigned int step, const double t_new, const double dt);
 
-      /// Displacement at reference point @p X (all ranks get it).
+      /// Displacement at reference point @p X (all ranks get it); empty if
+      /// @p X is not in the reference mesh.
       std::vector<double>
       point_displacement(const dealii::Point<dim> &X) const;
 
-      /// Writes displacement, energy density, stretch, stress invariant.
+      /// Writes displacement, energy density, stretch, stress invariant to
+      /// @p basename_NNNNN.pvtu (and its pieces).
       void
       write_output(const std::string &directory,
+                   const std::string &basename,
                    const unsigned int output_index,
                    const double       time) const;
 
@@ -386,6 +407,7 @@ namespace fdas
       const dealii::ConditionalOStream &pcout;
 
       // Parameters.
+      std::string                               the_name = "solid";
       std::string                               geometry_name, material_name;
       std::unique_ptr<Geometry::Interface<dim>> geometry;
       std::unique_ptr<MaterialModel::Interface<dim>> material;
