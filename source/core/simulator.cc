@@ -131,6 +131,23 @@ namespace fdas
 
     prm.enter_subsection("Coupling");
     Coupling::KernelInterpolation<dim>::declare_parameters(prm);
+    prm.declare_entry(
+      "Frame follows",
+      "",
+      Patterns::Anything(),
+      "Name of an immersed body (rigid or elastic) that the fluid's frame "
+      "follows: each step moves the grid with the body's centre-of-mass "
+      "velocity at the start of the step (the seed paper's co-moving frame, "
+      "Eq. 12), so a swimmer stays in a short box. Empty: the frame moves with "
+      "'Fluid/Frame velocity' (zero by default). The solid and the statistics "
+      "stay in lab coordinates (com_x, ...; frame_origin_x gives the grid's "
+      "position).");
+    prm.declare_entry(
+      "Frame axes",
+      "x, y, z",
+      Patterns::MultipleSelection("x|y|z"),
+      "Axes along which the frame follows the body (the others stay at rest), "
+      "e.g. 'x' for a swimmer along x; z is ignored in 2D.");
     prm.leave_subsection();
 
     prm.enter_subsection("Rigid bodies");
@@ -316,8 +333,26 @@ namespace fdas
         fluid_solver->check_initial_time_step(step_size, "Time step");
 
         prm.enter_subsection("Coupling");
-        kernel_name = prm.get("Delta kernel");
+        kernel_name  = prm.get("Delta kernel");
+        frame_target = prm.get("Frame follows");
+        for (const auto &a :
+             Utilities::split_string_list(prm.get("Frame axes")))
+          if (static_cast<unsigned int>(a[0] - 'x') < dim)
+            frame_axes[a[0] - 'x'] = true;
         prm.leave_subsection();
+        if (!frame_target.empty())
+          {
+            prm.enter_subsection("Fluid");
+            const std::string expression = prm.get("Frame velocity");
+            prm.leave_subsection();
+            for (const auto &u : Utilities::split_string_list(expression, ';'))
+              if (u != "0" && u != "0.0" && u != "0.")
+                throw InputError("Coupling/Frame follows",
+                                 "the frame cannot both follow body '" +
+                                   frame_target +
+                                   "' and move with 'Fluid/Frame velocity' = " +
+                                   expression + "; remove one of the two");
+          }
         prm.enter_subsection("Rigid bodies");
         for (unsigned int b = 1; b <= n_bodies; ++b)
           {
@@ -350,6 +385,21 @@ namespace fdas
                 "'" + bodies[b]->name() + "' is also the name of body " +
                   std::to_string(o + 1) +
                   "; names label the statistics columns");
+        if (!frame_target.empty())
+          {
+            std::string names;
+            for (unsigned int b = 0; b < bodies.size(); ++b)
+              {
+                if (bodies[b]->name() == frame_target)
+                  frame_body = b;
+                names += (b ? ", '" : "'") + bodies[b]->name() + "'";
+              }
+            if (frame_body < 0)
+              throw InputError("Coupling/Frame follows",
+                               "there is no body named '" + frame_target +
+                                 "'; the bodies of this scene are " +
+                                 (names.empty() ? std::string("none") : names));
+          }
       }
 
     prm.enter_subsection("Postprocess");
@@ -422,6 +472,17 @@ namespace fdas
         pcout << "\n  immersed bodies: " << bodies.size() << '\n';
         for (const auto &b : bodies)
           pcout << "    " << b->description() << '\n';
+        if (frame_body >= 0)
+          {
+            pcout << "  frame: follows body '" << frame_target
+                  << "' (centre-of-mass velocity of the previous step) along";
+            for (unsigned int c = 0; c < dim; ++c)
+              if (frame_axes[c])
+                pcout << ' ' << "xyz"[c];
+            pcout << '\n';
+          }
+        else if (fluid_solver->moving_frame())
+          pcout << "  frame: moves with 'Fluid/Frame velocity'\n";
       }
     else
       pcout << "  fluid: none (solid-only scene)\n";
@@ -485,6 +546,7 @@ namespace fdas
       // mesh).
       for (auto &b : bodies)
         b->setup(*fluid_solver, kernel_name);
+      follow_frame_body();
       // Postprocessors check what needs the mesh (e.g. probe points).
       for (auto &p : postprocessors)
         p->initialize(*this);
@@ -520,6 +582,9 @@ namespace fdas
     // Never shorten a step to land exactly: the multiplier increment (u_s -
     // u*(X))/dt divides the residual slip of the previous correction by dt,
     // so a sliver of a step would put a spike into the body forces.
+    // The frame of this step moves with the body's velocity at t^n (the CFL
+    // number measures u - U).
+    follow_frame_body();
     const double remaining = end_time - current_time;
     fluid_solver->set_maximum_time_step(
       std::abs(remaining - dt) < 1e-8 * dt ? remaining : dt);
@@ -540,6 +605,22 @@ namespace fdas
     const double tol = 1e-9 * std::max(dt, 1e-300);
     last_step        = (current_time + size >= end_time - tol);
     return size;
+  }
+
+
+  template <int dim>
+  void
+  Simulator<dim>::follow_frame_body()
+  {
+    if (frame_body < 0)
+      return;
+    const Tensor<1, dim> v =
+      bodies[frame_body]->center_of_mass_velocity(current_time);
+    Tensor<1, dim> U;
+    for (unsigned int c = 0; c < dim; ++c)
+      if (frame_axes[c])
+        U[c] = v[c];
+    fluid_solver->set_frame_velocity(U);
   }
 
 

@@ -581,6 +581,21 @@ namespace fdas
 
 
     template <int dim>
+    Tensor<1, dim>
+    RigidBody<dim>::center_of_mass_velocity(const double t) const
+    {
+      Tensor<1, dim> U;
+      if (moving)
+        {
+          velocity_function->set_time(t);
+          for (unsigned int c = 0; c < dim; ++c)
+            U[c] = velocity_function->value(center, c);
+        }
+      return U;
+    }
+
+
+    template <int dim>
     void
     RigidBody<dim>::advance(const Fluid::NavierStokesSolver<dim> &fluid,
                             const unsigned int,

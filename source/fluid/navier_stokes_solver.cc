@@ -151,7 +151,9 @@ namespace fdas
           Patterns::Anything(),
           "Velocity U(t) of the moving frame (dim expressions in t separated by "
           "';'); the grid origin moves by U dt per step and the convecting "
-          "velocity is u - U. The coupling replaces it by the body's velocity.");
+          "velocity is u - U (u stays the lab-frame velocity, so boundary "
+          "velocities are lab values too: 0 for fluid at rest far away). "
+          "'Coupling/Frame follows' replaces it by a body's velocity.");
         prm.declare_entry(
           "Body force",
           expression_default(dim),
@@ -245,6 +247,7 @@ namespace fdas
             "; choose a CFL number at or below the stability bound.");
       frame_function =
         make_function(prm.get("Frame velocity"), "Fluid/Frame velocity");
+      has_frame_function = !is_zero(prm.get("Frame velocity"));
       has_force_function = !is_zero(prm.get("Body force"));
       force_function = make_function(prm.get("Body force"), "Fluid/Body force");
       frame_fixed    = false;

@@ -86,6 +86,16 @@ namespace fdas
         stats.add_value("max_divergence", divmax);
         stats.add_value("cfl", fluid->cfl());
         stats.add_value("dt", fluid->time_step());
+        // The grid's lab position and the velocity of the coming step.
+        if (fluid->moving_frame())
+          {
+            const auto U = fluid->frame_velocity();
+            for (unsigned int c = 0; c < dim; ++c)
+              stats.add_value(std::string("frame_origin_") + "xyz"[c],
+                              fluid -> grid().origin()[c]);
+            for (unsigned int c = 0; c < dim; ++c)
+              stats.add_value(std::string("frame_velocity_") + "xyz"[c], U[c]);
+          }
 
         const auto            &bodies = sim.immersed_bodies();
         dealii::Tensor<1, dim> total;

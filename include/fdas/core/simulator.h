@@ -14,6 +14,7 @@
 #include <fdas/postprocess/statistics.h>
 #include <fdas/solid/solid_body.h>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -186,8 +187,15 @@ namespace fdas
     std::unique_ptr<Fluid::NavierStokesSolver<dim>>           fluid_solver;
     std::vector<std::unique_ptr<Coupling::ImmersedBody<dim>>> bodies;
     std::string                                               kernel_name;
-    unsigned int                                              n_fixed_steps = 0;
-    dealii::Timer                                             wall_clock;
+    /// The body the frame follows ('Coupling/Frame follows'; -1: none).
+    std::string         frame_target;
+    int                 frame_body = -1;
+    std::array<bool, 3> frame_axes = {{false, false, false}};
+    /// Sets the frame velocity of the next step from the followed body.
+    void
+                             follow_frame_body();
+    unsigned int             n_fixed_steps = 0;
+    dealii::Timer            wall_clock;
     std::string              initial_velocity, initial_pressure;
     std::vector<std::string> postprocessor_names;
     std::vector<std::unique_ptr<Postprocess::Interface<dim>>> postprocessors;

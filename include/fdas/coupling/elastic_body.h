@@ -77,6 +77,13 @@ namespace fdas
       std::string
       description() const override;
 
+      /// The solid's centre-of-mass velocity (mass-weighted, all ranks).
+      dealii::Tensor<1, dim>
+      center_of_mass_velocity(const double) const override
+      {
+        return body.center_of_mass_velocity();
+      }
+
       /// Coupling timing of both marker sets (vertices and Gauss points).
       typename MarkerExchange<dim>::Timing
       coupling_timing() const override

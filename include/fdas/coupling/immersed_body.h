@@ -92,6 +92,11 @@ namespace fdas
       virtual std::string
       description() const = 0;
 
+      /// Velocity of the body's centre of mass at time @p t (the current
+      /// state); a co-moving frame that follows the body takes it (Eq. 12).
+      virtual dealii::Tensor<1, dim>
+      center_of_mass_velocity(const double t) const = 0;
+
       /// Name used in the statistics columns.
       const std::string &
       name() const

@@ -75,6 +75,10 @@ namespace fdas
       std::string
       description() const override;
 
+      /// The prescribed velocity at the body's centre (zero if fixed).
+      dealii::Tensor<1, dim>
+      center_of_mass_velocity(const double t) const override;
+
     protected:
       void
       target_velocity(const Fluid::NavierStokesSolver<dim> &fluid,

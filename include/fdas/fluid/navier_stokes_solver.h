@@ -87,6 +87,14 @@ namespace fdas
       dealii::Tensor<1, dim>
       frame_velocity() const;
 
+      /// True if the frame may move (a non-zero 'Frame velocity', or a
+      /// velocity set by the coupling).
+      bool
+      moving_frame() const
+      {
+        return frame_fixed || has_frame_function;
+      }
+
       /**
        * Body force on the lattice of component @p c, added in the predictor
        * of every following step until clear_body_force(); the coupling
@@ -388,6 +396,7 @@ namespace fdas
       std::unique_ptr<dealii::FunctionParser<dim>> frame_function,
         force_function;
       bool                   has_force_function = false;
+      bool                   has_frame_function = false;
       bool                   frame_fixed        = false;
       dealii::Tensor<1, dim> frame_value;
 
