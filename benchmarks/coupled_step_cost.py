@@ -248,6 +248,19 @@ def targets(rows):
                      hours * 60 / 30) if hours > 0.5 else
                  "- FSI2 at the paper's resolution to t = 150 in under 30 minutes: met "
                  "(%.1f hours projected)." % hours)
+    # The full run of the error table at D/h = 100 (benchmarks/fsi2_convergence.py),
+    # if it was made: its measured wall time to its end.
+    full = os.path.join(SCRATCH, "fsi2_100.json")
+    if os.path.exists(full):
+        with open(full) as fh:
+            f = json.load(fh)
+        L.append("- Measured: the D/h = 100 run of `fsi2_convergence.py` (doc/"
+                 "fsi2_error_vs_time.md) reached t = %g in %d steps, %.2f hours wall "
+                 "on %d MPI rank(s) (CPU %.2f hours); to t = 150 that is %.1f hours, "
+                 "%.1fx the 30-minute target." % (
+                     f["t_end"], f.get("steps") or 0, f["wall"] / 3600, f.get("ranks", 1),
+                     f["cpu"] / 3600, f["wall"] / 3600 * 150.0 / f["t_end"],
+                     f["wall"] / 1800 * 150.0 / f["t_end"]))
     for case in ("fsi2_paper", "flag_coarse", "flag_paper"):
         r = rows.get(case)
         if not r or not step_parts(r):

@@ -59,10 +59,15 @@ namespace fdas
                         "paper's choice, with the local body thickness).");
       prm.declare_entry("Surfaces",
                         "alternating",
-                        Patterns::Selection("alternating|top|bottom"),
+                        Patterns::Selection("alternating|alternating bottom "
+                                            "first|both|top|bottom"),
                         "Which surface contracts: alternating = top (zeta = "
                         "thickness) in [0, T/2), bottom (zeta = 0) in [T/2, T) "
-                        "of each period; top or bottom = that surface only, "
+                        "of each period; alternating bottom first = the mirror "
+                        "image (bottom, then top); both = both surfaces at "
+                        "once (each point by its nearer surface: symmetric "
+                        "about the mid-surface, a control that must not "
+                        "swim); top or bottom = that surface only, "
                         "timed by 'Single surface timing'. For a bell, bottom "
                         "is the inner (subumbrellar) surface.");
       prm.declare_entry(
@@ -106,7 +111,10 @@ namespace fdas
       const std::string s = prm.get("Surfaces");
       surfaces            = s == "top"    ? Surfaces::top :
                             s == "bottom" ? Surfaces::bottom :
-                                            Surfaces::alternating;
+                            s == "both"   ? Surfaces::both :
+                            s == "alternating bottom first" ?
+                                          Surfaces::alternating_bottom_first :
+                                          Surfaces::alternating;
       first_half_only = prm.get("Single surface timing") == "first half period";
       switch_on_time  = prm.get_double("Switch-on time");
     }
@@ -133,6 +141,13 @@ namespace fdas
         {
           case Surfaces::alternating:
             top = first_half;
+            break;
+          case Surfaces::alternating_bottom_first:
+            top = !first_half;
+            break;
+          case Surfaces::both:
+            // The nearer surface: the same profile from both sides.
+            top = 2 * body.zeta > body.thickness;
             break;
           case Surfaces::top:
           case Surfaces::bottom:

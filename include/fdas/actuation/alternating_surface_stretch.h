@@ -48,6 +48,8 @@ namespace fdas
       enum class Surfaces
       {
         alternating,
+        alternating_bottom_first,
+        both,
         top,
         bottom
       };
