@@ -16,15 +16,27 @@ namespace fdas
   {
     namespace
     {
-      /// Kinetic energy of the lab-frame velocity over the grid and the
-      /// viscous dissipation (1/Re) int |omega|^2 (equal to 2/Re int D:D for
-      /// a divergence-free field at rest or periodic on the faces).
+      /// What the swimming diagnostics need of the fluid.
       template <int dim>
-      std::pair<double, double>
-      fluid_energy_and_dissipation(const Fluid::NavierStokesSolver<dim> &fluid)
+      struct FluidIntegrals
+      {
+        /// Kinetic energy of the lab-frame velocity over the grid.
+        double kinetic_energy = 0;
+        /// Viscous dissipation (1/Re) int |omega|^2 (equal to 2/Re int D:D
+        /// for a divergence-free field at rest or periodic on the faces).
+        double dissipation = 0;
+        /// The Lamb-vector force F_L = int omega x u.
+        dealii::Tensor<1, dim> lamb;
+      };
+
+      /// The integrals over this rank's cells, summed over the ranks; omega
+      /// and u are averaged to the cell centres for the Lamb vector.
+      template <int dim>
+      FluidIntegrals<dim>
+      fluid_integrals(const Fluid::NavierStokesSolver<dim> &fluid)
       {
         const double         h = fluid.grid().h(), hd = std::pow(h, dim);
-        double               ke = 0, omega2 = 0;
+        FluidIntegrals<dim>  r;
         std::array<int, dim> lo, hi;
         for (unsigned int c = 0; c < dim; ++c)
           {
@@ -33,21 +45,52 @@ namespace fdas
             const auto &u = fluid.velocity(c);
             Fluid::for_each_index<dim>(
               lo, hi, [&](const std::array<int, dim> &l) {
-                ke += 0.5 * u[L.index(l)] * u[L.index(l)] * hd;
+                r.kinetic_energy += 0.5 * u[L.index(l)] * u[L.index(l)] * hd;
               });
           }
+        constexpr unsigned int n_omega = (dim == 2 ? 1 : 3);
+        double                 omega2  = 0;
         cells<dim>(fluid, lo, hi);
         Fluid::for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
-          for (unsigned int k = 0; k < (dim == 2 ? 1u : 3u); ++k)
+          dealii::Tensor<1, 3> w, v;
+          for (unsigned int k = 0; k < n_omega; ++k)
             {
-              const double w = vorticity<dim>(fluid, l, k);
-              omega2 += w * w * hd;
+              const double wk = vorticity<dim>(fluid, l, k);
+              omega2 += wk * wk * hd;
+              // The four edges around the cell centre along k.
+              const unsigned int i     = (dim == 2 ? 0 : (k + 1) % 3),
+                                 j     = (dim == 2 ? 1 : (k + 2) % 3);
+              std::array<int, dim> m   = l;
+              double               sum = 0;
+              for (int a = 0; a < 2; ++a)
+                for (int b = 0; b < 2; ++b)
+                  {
+                    m = l;
+                    m[i] += a;
+                    m[j] += b;
+                    sum += vorticity<dim>(fluid, m, k);
+                  }
+              w[dim == 2 ? 2 : k] = 0.25 * sum;
             }
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              const auto           L = fluid.lattice(c);
+              const auto          &u = fluid.velocity(c);
+              std::array<int, dim> n = l;
+              n[c] += 1;
+              v[c] = 0.5 * (u[L.index(l)] + u[L.index(n)]);
+            }
+          const dealii::Tensor<1, 3> lamb = dealii::cross_product_3d(w, v);
+          for (unsigned int c = 0; c < dim; ++c)
+            r.lamb[c] += lamb[c] * hd;
         });
         const MPI_Comm comm = fluid.communicator();
-        return {dealii::Utilities::MPI::sum(ke, comm),
-                dealii::Utilities::MPI::sum(omega2, comm) /
-                  fluid.reynolds_number()};
+        r.kinetic_energy = dealii::Utilities::MPI::sum(r.kinetic_energy, comm);
+        r.dissipation =
+          dealii::Utilities::MPI::sum(omega2, comm) / fluid.reynolds_number();
+        for (unsigned int c = 0; c < dim; ++c)
+          r.lamb[c] = dealii::Utilities::MPI::sum(r.lamb[c], comm);
+        return r;
       }
     } // namespace
 
@@ -78,6 +121,12 @@ namespace fdas
         dealii::Patterns::Anything(),
         "auto: the direction of the centre of mass's displacement since the "
         "start; or dim numbers separated by ',' (normalized).");
+      prm.declare_entry("Reference area",
+                        "1",
+                        dealii::Patterns::Double(0),
+                        "A of the coefficients C_d = <F> / (<U>^2 A / 2) and "
+                        "C_w = -<F_L> / (<U>^2 A / 2): the body length L in "
+                        "2D (per unit depth), L W for a plate in 3D.");
     }
 
 
@@ -88,6 +137,7 @@ namespace fdas
       body_name = prm.get("Body");
       period    = prm.get_double("Period");
       tolerance = prm.get_double("Periodic tolerance");
+      area      = prm.get_double("Reference area");
       if (!(period > 0))
         throw InputError("Postprocess/swimming/Period",
                          "must be positive (the actuation period)");
@@ -167,39 +217,60 @@ namespace fdas
       stats.add_value("swim_distance", (x - x_start) * d);
 
       // P = d/dt (fluid kinetic energy) + dissipation (Eq. 20), the rate of
-      // change by the difference between statistics rows.
-      double P = 0;
+      // change by the difference between statistics rows; the net force on
+      // the body and the Lamb-vector force.
+      double                 P = 0;
+      dealii::Tensor<1, dim> F, FL;
       if (const auto *fluid = sim.fluid())
         {
-          const auto [ke, dissipation] = fluid_energy_and_dissipation(*fluid);
-          P                            = dissipation + (have_row && t > t_last ?
-                                                          (ke - fluid_energy_last) / (t - t_last) :
-                                                          0.);
-          fluid_energy_last            = ke;
+          const FluidIntegrals<dim> f = fluid_integrals(*fluid);
+          P                           = f.dissipation +
+              (have_row && t > t_last ?
+                 (f.kinetic_energy - fluid_energy_last) / (t - t_last) :
+                 0.);
+          fluid_energy_last = f.kinetic_energy;
+          for (const auto &b : sim.immersed_bodies())
+            if (b->name() == solid.name())
+              F = b->force();
+          FL = f.lamb;
           stats.add_value("power", P);
-          stats.add_value("dissipation", dissipation);
+          stats.add_value("dissipation", f.dissipation);
+          stats.add_value("swim_force", F * d);
+          stats.add_value("lamb_force", FL * d);
         }
 
       // Trapezoidal sums up to the period's end; a row past it closes the
-      // period with the values interpolated to t = k T.
+      // period with the values interpolated to t = k T. Vectors are
+      // integrated as vectors and projected on the period's own direction.
+      Integrands q;
+      q.E  = E;
+      q.P  = P;
+      q.F  = F;
+      q.FL = FL;
       if (have_row)
         {
           const double t_end = (periods_done + 1) * period;
           if (t >= t_end - 1e-9 * period)
             {
               const double s  = (t_end - t_last) / (t - t_last);
-              const double Ee = E_last + s * (E - E_last),
-                           Pe = P_last + s * (P - P_last);
-              E_integral += 0.5 * (E_last + Ee) * (t_end - t_last);
-              P_integral += 0.5 * (P_last + Pe) * (t_end - t_last);
+              const auto   qe = q_last.interpolate(q, s);
+              q_integral.add_trapezoid(q_last, qe, t_end - t_last);
               // The position at t = k T (linear between the rows).
-              const dealii::Tensor<1, dim> xe = x_last + s * (x - x_last);
-              PeriodValues                 v;
-              v.mean_U        = (xe - x_period) * d / period;
-              v.mean_E        = E_integral / period;
-              v.E_f           = P_integral;
+              const dealii::Tensor<1, dim> xe    = x_last + s * (x - x_last);
+              const dealii::Tensor<1, dim> moved = xe - x_period;
+              const dealii::Tensor<1, dim> dk =
+                fixed_direction || !(moved.norm() > 0) ? d :
+                                                         moved / moved.norm();
+              PeriodValues v;
+              v.mean_U        = moved * dk / period;
+              v.mean_E        = q_integral.E / period;
+              v.E_f           = q_integral.P;
               const double Ek = 0.5 * mass * v.mean_U * v.mean_U;
               v.eta           = (v.E_f + Ek) > 0 ? Ek / (v.E_f + Ek) : 0;
+              // C_d = <F> / (<U>^2 A / 2), C_w = -<F_L> / (<U>^2 A / 2).
+              const double dynamic = 0.5 * v.mean_U * v.mean_U * area;
+              v.C_d = dynamic > 0 ? q_integral.F * dk / period / dynamic : 0;
+              v.C_w = dynamic > 0 ? -q_integral.FL * dk / period / dynamic : 0;
               periods.push_back(v);
               if (periodic_from < 0 && periods.size() >= 2 &&
                   std::abs(v.mean_U - periods[periods.size() - 2].mean_U) <=
@@ -207,20 +278,16 @@ namespace fdas
                 periodic_from = periods.size() - 1;
               ++periods_done;
               x_period   = xe;
-              E_integral = 0.5 * (Ee + E) * (t - t_end);
-              P_integral = 0.5 * (Pe + P) * (t - t_end);
+              q_integral = Integrands();
+              q_integral.add_trapezoid(qe, q, t - t_end);
             }
           else
-            {
-              E_integral += 0.5 * (E_last + E) * (t - t_last);
-              P_integral += 0.5 * (P_last + P) * (t - t_last);
-            }
+            q_integral.add_trapezoid(q_last, q, t - t_last);
         }
       have_row = true;
       x_last   = x;
       t_last   = t;
-      E_last   = E;
-      P_last   = P;
+      q_last   = q;
       stats.add_value("period_mean_U",
                       periods.empty() ? 0. : periods.back().mean_U);
     }
@@ -238,7 +305,8 @@ namespace fdas
         out << std::setprecision(5) << "swimming: period " << k + 1
             << ": <U> = " << periods[k].mean_U
             << ", <E> = " << periods[k].mean_E << ", E_f = " << periods[k].E_f
-            << ", eta = " << periods[k].eta << "\n";
+            << ", eta = " << periods[k].eta << ", C_d = " << periods[k].C_d
+            << ", C_w = " << periods[k].C_w << "\n";
       if (periodic_from >= 0)
         out << "swimming: periodic (<U> within " << tolerance
             << " of the previous period) from period " << periodic_from + 1
@@ -252,6 +320,8 @@ namespace fdas
       for (const auto &[name, value] : {std::make_pair("<U>", v.mean_U),
                                         std::make_pair("<E>", v.mean_E),
                                         std::make_pair("E_f", v.E_f),
+                                        std::make_pair("C_d", v.C_d),
+                                        std::make_pair("C_w", v.C_w),
                                         std::make_pair("eta", v.eta)})
         out << std::setprecision(6) << "result: swimming " << name
             << " last_period = " << value

@@ -5,6 +5,7 @@
 
 #include <fdas/postprocess/interface.h>
 
+#include <array>
 #include <vector>
 
 namespace fdas
@@ -18,7 +19,10 @@ namespace fdas
      * strain energy E(t); with the fluid, the power delivered to the fluid P
      * (Eq. 20). Per actuation period: <U> (displacement over the period / T),
      * <E>, the energy delivered E_f = int P dt and the efficiency eta = E_k /
-     * (E_f + E_k), E_k = M <U>^2 / 2 (Eq. 21); the first period from which
+     * (E_f + E_k), E_k = M <U>^2 / 2 (Eq. 21), the drag and wake
+     * coefficients C_d = <F> / (<U>^2 A / 2) and C_w = -<F_L> / (<U>^2 A / 2)
+     * (Fig. 11d; F the net force on the body, F_L = int omega x u over the
+     * grid, both along the swimming direction); the first period from which
      * <U> changes by less than a tolerance marks the periodic state.
      */
     template <int dim>
@@ -49,21 +53,50 @@ namespace fdas
       /// Averages of one complete period.
       struct PeriodValues
       {
-        double mean_U = 0, mean_E = 0, E_f = 0, eta = 0;
+        double mean_U = 0, mean_E = 0, E_f = 0, eta = 0, C_d = 0, C_w = 0;
       };
 
       std::string            body_name;
-      double                 period = 1, tolerance = 0.02;
+      double                 period = 1, tolerance = 0.02, area = 1;
       bool                   fixed_direction = false;
       dealii::Tensor<1, dim> direction;
       unsigned int           swimmer = 0;
       double                 mass    = 0;
 
       // State of the running period (trapezoidal sums between rows).
+      /// What is integrated over a period: strain energy E, power P, net
+      /// force F on the body and the Lamb-vector force F_L.
+      struct Integrands
+      {
+        double                 E = 0, P = 0;
+        dealii::Tensor<1, dim> F, FL;
+
+        /// (1 - s) this + s @p b.
+        Integrands
+        interpolate(const Integrands &b, const double s) const
+        {
+          Integrands r;
+          r.E  = E + s * (b.E - E);
+          r.P  = P + s * (b.P - P);
+          r.F  = F + s * (b.F - F);
+          r.FL = FL + s * (b.FL - FL);
+          return r;
+        }
+
+        /// Adds the trapezoid of @p a and @p b over a length @p dt.
+        void
+        add_trapezoid(const Integrands &a, const Integrands &b, const double dt)
+        {
+          E += 0.5 * (a.E + b.E) * dt;
+          P += 0.5 * (a.P + b.P) * dt;
+          F += 0.5 * (a.F + b.F) * dt;
+          FL += 0.5 * (a.FL + b.FL) * dt;
+        }
+      };
+
       bool                      have_row = false;
-      double                    t_last = 0, E_last = 0, P_last = 0;
-      double                    fluid_energy_last = 0;
-      double                    E_integral = 0, P_integral = 0;
+      double                    t_last = 0, fluid_energy_last = 0;
+      Integrands                q_last, q_integral;
       dealii::Tensor<1, dim>    x_start, x_period, x_last;
       unsigned int              periods_done = 0;
       std::vector<PeriodValues> periods;
