@@ -11,7 +11,11 @@
 //    no swimming, |<U>| below 1 % of the swimmer's;
 //  - mirrored actuation (bottom first): the mirrored path, com_x the same and
 //    com_y reflected about the mid-plane y = 1 (1e-7; an exact symmetry of
-//    the discrete problem up to round-off).
+//    the discrete problem up to round-off);
+//  - momentum: the swimmer in a box periodic on all faces, fluid at rest, one
+//    period: the total momentum (the grid's, at rho_r = 1) stays below 1 % of
+//    rho_r V max|U| (measured 0.2 %; a spreading that lost the partition of
+//    unity, or a force not returned to the fluid, gives O(1)).
 // The mpirun=2 variant prints the same.
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -29,16 +33,32 @@ namespace
 {
   const char *output_dir = "coupled-swimming-beam-output";
 
+  /// The swimmer with actuation @p surfaces; @p periodic: one period in a
+  /// box periodic on all faces (no frame: nothing to follow into).
   std::string
-  scene(const std::string &surfaces)
+  scene(const std::string &surfaces, const bool periodic = false)
   {
+    const std::string walls = periodic ? std::string() : R"(
+  subsection Boundary x-
+    set Type = velocity
+  end
+  subsection Boundary x+
+    set Type = outflow
+  end
+  subsection Boundary y-
+    set Type = velocity
+  end
+  subsection Boundary y+
+    set Type = velocity
+  end)";
     return std::string(R"(
 set Dimension    = 2
-set End time     = 4
+set End time     = )") +
+           (periodic ? "2" : "4") + R"(
 set Time step    = 0.01
 set Enable fluid = true
 subsection Output
-  set Directory = )") +
+  set Directory = )" +
            output_dir + R"(
   set Verbosity = quiet
 end
@@ -91,26 +111,16 @@ subsection Fluid
   subsection Grid
     set Box size      = 8, 2
     set Cells along x = 512
-  end
-  subsection Boundary x-
-    set Type = velocity
-  end
-  subsection Boundary x+
-    set Type = outflow
-  end
-  subsection Boundary y-
-    set Type = velocity
-  end
-  subsection Boundary y+
-    set Type = velocity
-  end
+  end)" + walls +
+           R"(
 end
 subsection Coupling
-  set Frame follows = swimmer
+  set Frame follows = )" +
+           (periodic ? "" : "swimmer") + R"(
   set Frame axes    = x
 end
 subsection Postprocess
-  set List of postprocessors = solid statistics, swimming
+  set List of postprocessors = fluid statistics, solid statistics, swimming
   subsection swimming
     set Period = 2
   end
@@ -125,11 +135,11 @@ end
   };
 
   Run
-  run(const std::string &surfaces)
+  run(const std::string &surfaces, const bool periodic = false)
   {
     dealii::ParameterHandler prm;
     fdas::Simulator<2>::declare_parameters(prm, 0);
-    prm.parse_input_from_string(scene(surfaces));
+    prm.parse_input_from_string(scene(surfaces, periodic));
     std::ostringstream captured;
     std::streambuf    *old = std::cout.rdbuf(captured.rdbuf());
     fdas::Simulator<2> simulator(MPI_COMM_WORLD, prm);
@@ -200,5 +210,24 @@ main(int argc, char **argv)
         "mirrored actuation: the mirrored path (com_x equal, com_y reflected "
         "about y = 1, 1e-7)",
         std::to_string(ex) + ", " + std::to_string(ey));
+
+  // No external force: fluid and body together keep zero momentum (at
+  // rho_r = 1 the grid's momentum is the total, the fictitious fluid inside
+  // the body included).
+  const Run periodic = run("alternating", true);
+  double    p_max = 0, u_max = 0;
+  for (const std::string c : {"x", "y"})
+    for (const double p : periodic.stats.column("momentum_" + c))
+      p_max = std::max(p_max, std::abs(p));
+  for (const double u : periodic.stats.column("swim_speed"))
+    u_max = std::max(u_max, u);
+  const double scale = 1.0 * 0.03 * u_max; // rho_r V max |U|
+  dealii::deallog << "periodic box, one period: largest |momentum| "
+                  << (p_max < 0.003 * scale ? "below" : "above")
+                  << " 0.3 % of the body's rho_r V max|U|" << std::endl;
+  check(u_max > 0.05 && p_max < 0.01 * scale,
+        "periodic box: total momentum below 1 % of rho_r V max|U| (measured "
+        "0.2 %)",
+        std::to_string(p_max / scale));
   return n_failed_checks();
 }
