@@ -192,6 +192,9 @@ main(int argc, char **argv)
                             "second",
                             " set Time integrator = newmark\n"),
                      "Solid 2/Time integrator");
+  expect_input_error("a solid name that cannot label a column",
+                     second("3, 1", "my beam"),
+                     "Solid 2/Immersed body/Name");
   expect_input_error("a 'Solid 2' subsection in a scene of one solid",
                      scene("2, 1", 2, "subsection Solid 2\nend\n"),
                      "Solid 2");

@@ -259,6 +259,13 @@ namespace fdas
           solid->set_name(prm.get("Name"));
           prm.leave_subsection();
           prm.leave_subsection();
+          // The name goes into column and file names (in vacuum too).
+          if (solid->name().empty() ||
+              solid->name().find_first_of(" ()\t/") != std::string::npos)
+            throw InputError(section + "/Immersed body/Name",
+                             "must be non-empty without spaces, '/' or "
+                             "parentheses, got '" +
+                               solid->name() + "'");
           for (const auto &other : solid_bodies)
             if (other->name() == solid->name())
               throw InputError(section + "/Immersed body/Name",
