@@ -20,7 +20,6 @@ Options: --times 0.5,last (snapshot times; `last` = final state, default),
 """
 import argparse
 import os
-import xml.etree.ElementTree as ET
 
 import matplotlib
 
@@ -29,6 +28,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import vtk  # noqa: E402
 from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
+
+from fdas_output import pick, read_pvd  # noqa: E402
 
 VIEWS = {
     # direction from the focal point to the camera, view-up vector
@@ -41,26 +42,6 @@ VIEWS = {
     "low": ((1.0, -0.45, 1.3), (0, 1, 0)),
     "diagonal": ((1.0, 0.05, -1.0), (0, 1, 0)),  # along the x = -z diagonal
 }
-
-
-def read_pvd(directory):
-    """[(time, absolute .pvtu path)] from DIRECTORY/solid.pvd."""
-    pvd = os.path.join(directory, "solid.pvd")
-    root = ET.parse(pvd).getroot()
-    records = []
-    for ds in root.iter("DataSet"):
-        records.append((float(ds.get("timestep")),
-                        os.path.join(directory, ds.get("file"))))
-    if not records:
-        raise SystemExit("render_final_shape: %s lists no data sets" % pvd)
-    return records
-
-
-def pick(records, spec):
-    if spec == "last":
-        return records[-1]
-    t = float(spec)
-    return min(records, key=lambda r: abs(r[0] - t))
 
 
 def read_grid(pvtu):

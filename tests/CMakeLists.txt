@@ -26,3 +26,8 @@ foreach(_output ${_mpi_outputs})
     endif()
   endforeach()
 endforeach()
+
+# The Python tools of the swimmer scenes (readers, renderer, sweep queue).
+add_test(NAME swimming_tools
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/swimming_tools.py
+          $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/swimming-tools-work)

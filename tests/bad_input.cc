@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "input_error_checks.h"
@@ -137,5 +138,58 @@ main(int argc, char **argv)
     check(code == 1 && err.str().find("no_such_scene.prm") != std::string::npos,
           "missing parameter file");
   }
+  // A syntax error in an expression: one line naming the parameter with
+  // muparser's reason; deal.II's own diagnosis (written to std::cerr before
+  // it throws) and its stack trace are not shown.
+  {
+    std::ostringstream stray;
+    std::streambuf    *old = std::cerr.rdbuf(stray.rdbuf());
+    expect_input_error("actuation expression syntax error",
+                       base_2d + box_2d + R"(
+subsection Solid
+  subsection Actuation
+    set Stretch field = expression
+    subsection Stretch fields
+      subsection expression
+        set Function expression = 1 - 0.1*sin(
+      end
+    end
+  end
+end
+)",
+                       "'Solid/Actuation/Stretch fields/expression/Function "
+                       "expression': cannot parse '1 - 0.1*sin(' as an "
+                       "expression in x,y,t: Unexpected end of expression");
+    std::cerr.rdbuf(old);
+    check(stray.str().empty(),
+          "actuation expression syntax error: nothing else on std::cerr",
+          stray.str());
+  }
+
+  // Files that are not scenes: deal.II would run the defaults of an empty
+  // file, and print the raw bytes of a binary one.
+  std::filesystem::create_directories("bad-input-a-directory");
+  std::ofstream("bad_input_empty.prm") << "\n  \n";
+  std::ofstream("bad_input_comments.prm")
+    << "# a scene that forgot its entries\nsubsection Output\nend\n";
+  std::ofstream("bad_input_binary.prm")
+    << std::string("\x7f"
+                   "ELF\x02\x01\x01\0\0\0set Dimension = 2",
+                   26);
+  for (const auto &[file, must_contain] :
+       {std::make_pair("bad-input-a-directory", "is a directory"),
+        std::make_pair("bad_input_empty.prm",
+                       "has no 'set' line (it is empty)"),
+        std::make_pair("bad_input_comments.prm", "has no 'set' line"),
+        std::make_pair("bad_input_binary.prm", "binary data")})
+    {
+      std::ostringstream out, err;
+      const int          code = fdas::run_command_line({file}, out, err);
+      dealii::deallog << file << ": exit " << code << ": " << err.str();
+      check(code == 1 && err.str().find(must_contain) != std::string::npos &&
+              out.str().empty(),
+            std::string(file) + ": refused before any work");
+    }
+  std::filesystem::remove("bad-input-a-directory");
   return n_failed_checks() != 0;
 }

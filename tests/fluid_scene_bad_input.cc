@@ -8,6 +8,7 @@
 
 #include <fdas/core/command_line.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -111,6 +112,27 @@ main(int argc, char **argv)
     "bad initial velocity",
     base + "subsection Fluid\n set Initial velocity = sin(q); 0\nend\n",
     "Fluid/Initial velocity");
+  // 8e10 cells (about 10 TB): refused at once, before any allocation. The
+  // message quotes this machine's free memory, so only its start is logged.
+  {
+    std::filesystem::remove_all("fluid-bad-input-output");
+    std::ofstream("fluid_scene_bad_input_case.prm")
+      << base + "subsection Fluid\n subsection Grid\n"
+                "  set Cells along x = 400000\n end\nend\n";
+    std::ostringstream out, err;
+    const int          code =
+      fdas::run_command_line({"fluid_scene_bad_input_case.prm"}, out, err);
+    const std::string message = err.str();
+    const std::string key = "Input error in parameter 'Fluid/Grid/Cells along "
+                            "x': the grid of 400000 x 200000 cells needs about";
+    dealii::deallog << "grid larger than the machine: exit " << code << ", "
+                    << (err.str().find(key) != std::string::npos ? key :
+                                                                   err.str())
+                    << " ..." << std::endl;
+    check(code == 1 && err.str().find(key) != std::string::npos &&
+            std::count(message.begin(), message.end(), '\n') == 1,
+          "grid larger than the machine: refused with one line");
+  }
   expect_input_error(
     "duplicate body names",
     base +

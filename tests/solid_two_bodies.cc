@@ -1,7 +1,7 @@
 // Two solids in one scene ('Number of solids = 2', subsections 'Solid' and
-// 'Solid 2'), in vacuum: the quickstart's actuated beam and a copy of it one
-// unit higher. They share nothing, so each must reproduce the one-beam scene
-// to round-off (energies, centre of mass shifted by exactly 1, the tip
+// 'Solid 2'), in vacuum: an actuated free beam (80 x 4 cells) and a copy of it
+// one unit higher. They share nothing, so each must reproduce the one-beam
+// scene to round-off (energies, centre of mass shifted by exactly 1, the tip
 // displacement probed on the copy); every column carries the solid's name,
 // and each solid writes its own ParaView series. A solid whose parameters
 // were read from the wrong subsection, or a postprocessor that looked only at

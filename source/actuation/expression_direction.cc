@@ -1,5 +1,6 @@
 #include <fdas/actuation/expression_direction.h>
 #include <fdas/actuation/function_constants.h>
+#include <fdas/core/parsed_function.h>
 
 #include <sstream>
 #include <stdexcept>
@@ -51,21 +52,12 @@ namespace fdas
                            " expressions separated by ';', got " +
                            std::to_string(expressions.size()) + " in '" + text +
                            "'.");
-      function = std::make_unique<dealii::FunctionParser<dim>>(dim);
-      try
-        {
-          function->initialize(
-            dealii::FunctionParser<dim>::default_variable_names(),
-            expressions,
-            constants);
-          // muparser reports some errors only at the first evaluation.
-          function->value(dealii::Point<dim>(), 0);
-        }
-      catch (const std::exception &e)
-        {
-          throw InputError(expression_direction_path + "Function expression",
-                           "cannot parse '" + text + "': " + e.what());
-        }
+      function = parse_function<dim>(
+        expression_direction_path + "Function expression",
+        text,
+        dim,
+        dealii::FunctionParser<dim>::default_variable_names(),
+        constants);
     }
 
     template <int dim>

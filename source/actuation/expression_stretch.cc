@@ -1,5 +1,6 @@
 #include <fdas/actuation/expression_stretch.h>
 #include <fdas/actuation/function_constants.h>
+#include <fdas/core/parsed_function.h>
 
 #include <sstream>
 #include <stdexcept>
@@ -44,22 +45,13 @@ namespace fdas
                                  expression_stretch_path +
                                    "Function constants");
       const std::string text = prm.get("Function expression");
-      function               = std::make_unique<dealii::FunctionParser<dim>>(1);
-      try
-        {
-          function->initialize(
-            dealii::FunctionParser<dim>::default_variable_names() + ",t",
-            text,
-            constants,
-            /*time_dependent=*/true);
-          // muparser reports some errors only at the first evaluation.
-          function->value(dealii::Point<dim>());
-        }
-      catch (const std::exception &e)
-        {
-          throw InputError(expression_stretch_path + "Function expression",
-                           "cannot parse '" + text + "': " + e.what());
-        }
+      function               = parse_function<dim>(
+        expression_stretch_path + "Function expression",
+        text,
+        1,
+        dealii::FunctionParser<dim>::default_variable_names() + ",t",
+        constants,
+        /*time_dependent=*/true);
     }
 
     template <int dim>

@@ -9,7 +9,9 @@
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace fdas
@@ -37,27 +39,7 @@ namespace fdas
     std::string
     user_message(const std::string &what)
     {
-      const std::string key = "Additional information:";
-      const auto        pos = what.find(key);
-      std::string       msg =
-        (pos == std::string::npos) ? what : what.substr(pos + key.size());
-      const auto st = msg.find("Stacktrace:");
-      if (st != std::string::npos)
-        msg = msg.substr(0, st);
-      std::string out;
-      bool        space = false;
-      for (const char c : msg)
-        if (c == '\n' || c == ' ' || c == '\t')
-          space = !out.empty();
-        else
-          {
-            if (space)
-              out += ' ';
-            out += c;
-            space = false;
-          }
-      while (!out.empty() && (out.back() == '-' || out.back() == ' '))
-        out.pop_back();
+      std::string out = brief_deal_ii_message(what);
       // The numbered subsections exist only as many times as the scene says.
       const std::string missing = "no such subsection to be entered: ";
       const auto        m       = out.find(missing);
@@ -105,6 +87,50 @@ namespace fdas
             print_tree(node, out, indent + "  ");
             out << indent << "end\n\n";
           }
+    }
+
+    // A file that deal.II would read as "all defaults" (empty, no 'set'
+    // line, a directory) or as garbage (binary) must not start a run.
+    void
+    check_parameter_file(const std::string &file)
+    {
+      const std::string fix =
+        "; give the path of a .prm file, e.g. prm/quickstart.prm";
+      if (std::filesystem::is_directory(file))
+        throw InputError("(command line)",
+                         "'" + file + "' is a directory, not a parameter file" +
+                           fix);
+      std::ifstream in(file, std::ios::binary);
+      if (!in)
+        throw InputError("(command line)",
+                         "cannot open the parameter file '" + file + "'" + fix);
+      const std::string text((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+      std::size_t       control = 0;
+      for (const unsigned char c : text.substr(0, 4096))
+        control += (c == 0 || (c < 32 && c != '\n' && c != '\r' && c != '\t'));
+      if (control > 0)
+        throw InputError("(command line)",
+                         "'" + file +
+                           "' is not a parameter file (it holds binary data)" +
+                           fix);
+      std::istringstream lines(text);
+      std::string        line;
+      while (std::getline(lines, line))
+        {
+          const auto first = line.find_first_not_of(" \t");
+          if (first != std::string::npos && line.compare(first, 4, "set ") == 0)
+            return;
+        }
+      throw InputError("(command line)",
+                       "'" + file + "' has no 'set' line" +
+                         (text.find_first_not_of(" \t\r\n") ==
+                              std::string::npos ?
+                            std::string(" (it is empty)") :
+                            std::string()) +
+                         "; a scene sets at least 'Dimension', 'End time' and "
+                         "its components (see prm/ and 'fdas "
+                         "--print-parameters'), so nothing would run as meant");
     }
 
     template <int dim>
@@ -155,11 +181,7 @@ namespace fdas
               }
             return 0;
           }
-        if (!std::ifstream(arg))
-          throw InputError(
-            "(command line)",
-            "cannot open the parameter file '" + arg +
-              "'; give the path of a .prm file, e.g. prm/quickstart.prm");
+        check_parameter_file(arg);
         // First pass reads only the dimension and how many rigid-body and
         // solid subsections to declare; the second checks everything.
         dealii::ParameterHandler dim_prm;

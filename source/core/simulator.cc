@@ -3,6 +3,8 @@
 #include <deal.II/base/utilities.h>
 
 #include <fdas/core/input_error.h>
+#include <fdas/core/memory_estimate.h>
+#include <fdas/core/parsed_function.h>
 #include <fdas/core/simulator.h>
 
 #include <cmath>
@@ -309,34 +311,11 @@ namespace fdas
         fluid_solver = std::make_unique<Fluid::NavierStokesSolver<dim>>(comm);
         fluid_solver->parse_parameters(prm);
 
-        const std::string   vars = (dim == 2 ? "x,y" : "x,y,z");
-        FunctionParser<dim> u0(dim), p0(1);
-        try
-          {
-            u0.initialize(vars, initial_velocity, {{"pi", M_PI}});
-            for (unsigned int c = 0; c < dim; ++c)
-              u0.value(Point<dim>(), c);
-          }
-        catch (...)
-          {
-            throw InputError("Fluid/Initial velocity",
-                             "cannot parse '" + initial_velocity + "' as " +
-                               std::to_string(dim) + " expressions in " + vars +
-                               " separated by ';'");
-          }
-        try
-          {
-            p0.initialize(vars, initial_pressure, {{"pi", M_PI}});
-            p0.value(Point<dim>());
-          }
-        catch (...)
-          {
-            throw InputError("Fluid/Initial pressure",
-                             "cannot parse '" + initial_pressure +
-                               "' as an expression in " + vars);
-          }
-        fluid_solver->set_initial_velocity(u0);
-        fluid_solver->set_initial_pressure(p0);
+        const std::string vars = (dim == 2 ? "x,y" : "x,y,z");
+        fluid_solver->set_initial_velocity(*parse_function<dim>(
+          "Fluid/Initial velocity", initial_velocity, dim, vars));
+        fluid_solver->set_initial_pressure(*parse_function<dim>(
+          "Fluid/Initial pressure", initial_pressure, 1, vars));
         fluid_solver->check_initial_time_step(step_size, "Time step");
 
         prm.enter_subsection("Coupling");
@@ -465,7 +444,16 @@ namespace fdas
         pcout << "] + [";
         for (unsigned int a = 0; a < dim; ++a)
           pcout << g.length(a) << (a + 1 < dim ? ", " : "");
-        pcout << "]\n  boundaries:";
+        pcout << "]\n  memory: fluid "
+              << memory_string(dealii::Utilities::MPI::max(
+                   fluid_solver->memory_estimate_bytes(), mpi_communicator))
+              << " per rank estimated before allocating ("
+              << memory_string(dealii::Utilities::MPI::max(
+                   double(fluid_solver->memory_consumption()),
+                   mpi_communicator))
+              << " of vectors and solvers in use), "
+              << memory_string(available_memory_per_rank(mpi_communicator))
+              << " available per rank\n  boundaries:";
         const char *names[] = {"x-", "x+", "y-", "y+", "z-", "z+"};
         for (unsigned int f = 0; f < 2 * dim; ++f)
           {

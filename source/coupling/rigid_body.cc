@@ -9,6 +9,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <fdas/core/input_error.h>
+#include <fdas/core/parsed_function.h>
 #include <fdas/coupling/rigid_body.h>
 
 #include <cmath>
@@ -226,20 +227,8 @@ namespace fdas
                              "must exceed 'Lower corner' in every component");
 
       const std::string expr = prm.get("Velocity");
-      velocity_function      = std::make_unique<FunctionParser<dim>>(dim);
-      try
-        {
-          velocity_function->initialize(vars(dim), expr, {{"pi", M_PI}}, true);
-          for (unsigned int c = 0; c < dim; ++c)
-            velocity_function->value(Point<dim>(), c);
-        }
-      catch (...)
-        {
-          throw InputError(path + "/Velocity",
-                           "cannot parse '" + expr + "' as " +
-                             std::to_string(dim) + " expressions in " +
-                             vars(dim) + " separated by ';'");
-        }
+      velocity_function      = parse_function<dim>(
+        path + "/Velocity", expr, dim, vars(dim), {{"pi", M_PI}}, true);
       moving = false;
       for (const auto &s : Utilities::split_string_list(expr, ';'))
         if (s != "0" && s != "0.0" && s != "0.")

@@ -2,6 +2,8 @@
 #include <deal.II/base/utilities.h>
 
 #include <fdas/core/input_error.h>
+#include <fdas/core/memory_estimate.h>
+#include <fdas/core/parsed_function.h>
 #include <fdas/fluid/index_range.h>
 #include <fdas/fluid/navier_stokes_solver.h>
 
@@ -207,22 +209,8 @@ namespace fdas
     {
       auto make_function = [&](const std::string &expr,
                                const std::string &path) {
-        auto f = std::make_unique<dealii::FunctionParser<dim>>(dim);
-        try
-          {
-            f->initialize(variables(dim), expr, {{"pi", M_PI}}, true);
-            // muparser compiles lazily: evaluate once so errors surface here.
-            for (unsigned int c = 0; c < dim; ++c)
-              f->value(dealii::Point<dim>(), c);
-          }
-        catch (const std::exception &e)
-          {
-            throw InputError(path,
-                             "cannot parse '" + expr + "' as " +
-                               std::to_string(dim) + " expressions in " +
-                               variables(dim) + " separated by ';'.");
-          }
-        return f;
+        return parse_function<dim>(
+          path, expr, dim, variables(dim), {{"pi", M_PI}}, true);
       };
       auto is_zero = [](const std::string &expr) {
         for (const auto &s : dealii::Utilities::split_string_list(expr, ';'))
@@ -295,7 +283,43 @@ namespace fdas
                 " cells) has fewer than 3 cells; refine the grid or use at most " +
                 std::to_string(the_grid.n_cells(dim - 1) / 3) + " ranks.");
         }
+      // Stop before allocating what the machine cannot hold (a bare
+      // std::bad_alloc half a minute into the setup otherwise).
+      memory_estimate        = estimated_memory();
+      const double available = available_memory_per_rank(mpi_comm);
+      const double largest =
+        dealii::Utilities::MPI::max(memory_estimate, mpi_comm);
+      if (available > 0 && largest > available)
+        {
+          std::string cells;
+          for (unsigned int d = 0; d < dim; ++d)
+            cells += (d ? " x " : "") + std::to_string(the_grid.n_cells(d));
+          throw InputError(
+            "Fluid/Grid/Cells along x",
+            "the grid of " + cells + " cells needs about " +
+              memory_string(largest) + " on each of the " +
+              std::to_string(the_grid.n_ranks()) + " MPI rank(s), but only " +
+              memory_string(available) +
+              " per rank is available on this machine; use fewer cells, or "
+              "more machines (memory per rank falls with the number of "
+              "ranks)");
+        }
       setup();
+    }
+
+
+    template <int dim>
+    double
+    NavierStokesSolver<dim>::estimated_memory() const
+    {
+      // Measured (doc/fluid_performance.md, column mem): 113-127 B per cell
+      // in 2D, 164-213 B in 3D (the solver's vectors, transform buffers and
+      // plans); the local slab with its ghost layers.
+      std::size_t cells = 1;
+      for (unsigned int d = 0; d + 1 < dim; ++d)
+        cells *= the_grid.n_cells(d) + 2;
+      cells *= the_grid.slab_end() - the_grid.slab_begin() + 2;
+      return (dim == 2 ? 128.0 : 210.0) * double(cells);
     }
 
 

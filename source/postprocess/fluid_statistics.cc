@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <fdas/core/input_error.h>
+#include <fdas/core/parsed_function.h>
 #include <fdas/core/simulator.h>
 #include <fdas/postprocess/fluid_fields.h>
 #include <fdas/postprocess/interface.h>
@@ -163,25 +164,13 @@ namespace fdas
           throw InputError(
             "Postprocess/List of postprocessors",
             "'velocity error' needs the fluid; set 'Enable fluid = true'");
-        exact = std::make_unique<dealii::FunctionParser<dim>>(dim);
-        const std::string vars = (dim == 2 ? "x,y,t" : "x,y,z,t");
-        try
-          {
-            exact->initialize(vars,
-                              expression,
-                              {{"pi", M_PI},
-                               {"Re", sim.fluid()->reynolds_number()}},
-                              true);
-            for (unsigned int c = 0; c < dim; ++c)
-              exact->value(dealii::Point<dim>(), c);
-          }
-        catch (...)
-          {
-            throw InputError("Postprocess/velocity error/Exact velocity",
-                             "cannot parse '" + expression + "' as " +
-                               std::to_string(dim) + " expressions in " + vars +
-                               " separated by ';'");
-          }
+        exact = parse_function<dim>("Postprocess/velocity error/Exact velocity",
+                                    expression,
+                                    dim,
+                                    dim == 2 ? "x,y,t" : "x,y,z,t",
+                                    {{"pi", M_PI},
+                                     {"Re", sim.fluid()->reynolds_number()}},
+                                    true);
       }
 
       void

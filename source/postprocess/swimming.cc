@@ -127,6 +127,13 @@ namespace fdas
                         "A of the coefficients C_d = <F> / (<U>^2 A / 2) and "
                         "C_w = -<F_L> / (<U>^2 A / 2): the body length L in "
                         "2D (per unit depth), L W for a plate in 3D.");
+      prm.declare_entry(
+        "Reference speed",
+        "0",
+        dealii::Patterns::Double(0),
+        "A published |<U>| of the periodic state (e.g. the seed paper's 0.13 "
+        "for its Fig. 4 beam): the '<U>' result line then gives it and the "
+        "relative error of the last period's |<U>|; 0: none.");
     }
 
 
@@ -134,10 +141,11 @@ namespace fdas
     void
     Swimming<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      body_name = prm.get("Body");
-      period    = prm.get_double("Period");
-      tolerance = prm.get_double("Periodic tolerance");
-      area      = prm.get_double("Reference area");
+      body_name       = prm.get("Body");
+      period          = prm.get_double("Period");
+      tolerance       = prm.get_double("Periodic tolerance");
+      area            = prm.get_double("Reference area");
+      reference_speed = prm.get_double("Reference speed");
       if (!(period > 0))
         throw InputError("Postprocess/swimming/Period",
                          "must be positive (the actuation period)");
@@ -323,9 +331,16 @@ namespace fdas
                                         std::make_pair("C_d", v.C_d),
                                         std::make_pair("C_w", v.C_w),
                                         std::make_pair("eta", v.eta)})
-        out << std::setprecision(6) << "result: swimming " << name
-            << " last_period = " << value
-            << " reference = none relative_error = none\n";
+        {
+          out << std::setprecision(6) << "result: swimming " << name
+              << " last_period = " << value;
+          if (std::string(name) == "<U>" && reference_speed > 0)
+            out << " reference = " << reference_speed << " relative_error = "
+                << (std::abs(value) - reference_speed) / reference_speed
+                << "\n";
+          else
+            out << " reference = none relative_error = none\n";
+        }
     }
 
     template class Swimming<2>;

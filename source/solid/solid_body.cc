@@ -19,6 +19,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <fdas/core/input_error.h>
+#include <fdas/core/parsed_function.h>
 #include <fdas/solid/solid_body.h>
 
 #include <algorithm>
@@ -199,59 +200,31 @@ namespace fdas
               nonzero = nonzero || (x != "0" && x != "0.0" && x != "0.");
             if (!nonzero)
               continue;
-            *target = std::make_unique<FunctionParser<dim>>(dim);
-            try
-              {
-                (*target)->initialize(
-                  FunctionParser<dim>::default_variable_names(),
-                  expressions,
-                  {{"pi", M_PI}});
-                for (unsigned int c = 0; c < dim; ++c)
-                  (*target)->value(Point<dim>(), c);
-              }
-            catch (...)
-              {
-                throw InputError(std::string("Solid/") + name,
-                                 "cannot parse '" + prm.get(name) +
-                                   "'; use expressions in x, y, z");
-              }
+            std::string joined;
+            for (const auto &x : expressions)
+              joined += (joined.empty() ? "" : "; ") + x;
+            *target = parse_function<dim>(
+              std::string("Solid/") + name,
+              joined,
+              dim,
+              FunctionParser<dim>::default_variable_names());
           }
         clamped_region_text = prm.get("Clamped region");
         if (!clamped_region_text.empty())
           {
-            clamped_region = std::make_unique<FunctionParser<dim>>(1);
-            try
-              {
-                clamped_region->initialize(
-                  FunctionParser<dim>::default_variable_names(),
-                  clamped_region_text,
-                  {{"pi", M_PI}});
-                clamped_region->value(Point<dim>());
-              }
-            catch (...)
-              {
-                throw InputError("Solid/Clamped region",
-                                 "cannot parse '" + clamped_region_text +
-                                   "'; use an expression in x, y, z");
-              }
+            clamped_region = parse_function<dim>(
+              "Solid/Clamped region",
+              clamped_region_text,
+              1,
+              FunctionParser<dim>::default_variable_names());
           }
         if (!prm.get("Material id function").empty())
           {
-            material_id_function = std::make_unique<FunctionParser<dim>>(1);
-            try
-              {
-                material_id_function->initialize(
-                  FunctionParser<dim>::default_variable_names(),
-                  prm.get("Material id function"),
-                  std::map<std::string, double>());
-              }
-            catch (...)
-              {
-                throw InputError("Solid/Material id function",
-                                 "cannot parse '" +
-                                   prm.get("Material id function") +
-                                   "'; use an expression in x, y, z");
-              }
+            material_id_function = parse_function<dim>(
+              "Solid/Material id function",
+              prm.get("Material id function"),
+              1,
+              FunctionParser<dim>::default_variable_names());
           }
         for (const int id :
              Utilities::string_to_int(Utilities::split_string_list(
@@ -273,23 +246,16 @@ namespace fdas
                                "needs " + std::to_string(dim) +
                                  " expressions separated by ';'");
             expressions.resize(dim);
-            prescribed_displacement =
-              std::make_unique<FunctionParser<dim>>(dim);
-            try
-              {
-                prescribed_displacement->initialize(
-                  FunctionParser<dim>::default_variable_names() + ",t",
-                  expressions,
-                  std::map<std::string, double>(),
-                  true);
-              }
-            catch (...)
-              {
-                throw InputError("Solid/Prescribed displacement",
-                                 "cannot parse '" +
-                                   prm.get("Prescribed displacement") +
-                                   "'; use expressions in x, y, z and t");
-              }
+            std::string joined;
+            for (const auto &x : expressions)
+              joined += (joined.empty() ? "" : "; ") + x;
+            prescribed_displacement = parse_function<dim>(
+              "Solid/Prescribed displacement",
+              joined,
+              dim,
+              FunctionParser<dim>::default_variable_names() + ",t",
+              {{"pi", M_PI}},
+              true);
             if (pin_rigid_modes)
               throw InputError(
                 "Solid/Pin rigid body modes",

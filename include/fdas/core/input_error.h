@@ -17,6 +17,42 @@ namespace fdas
   }
 
   /**
+   * The part of a deal.II exception's text meant for the user, on one line:
+   * its "Additional information" (muparser's own reason where it gives one),
+   * without the library's file, line and stack trace.
+   */
+  inline std::string
+  brief_deal_ii_message(const std::string &what)
+  {
+    std::string msg = what;
+    for (const std::string key :
+         {"Additional information:", "The parser said:"})
+      {
+        const auto pos = msg.find(key);
+        if (pos != std::string::npos)
+          msg = msg.substr(pos + key.size());
+      }
+    const auto st = msg.find("Stacktrace:");
+    if (st != std::string::npos)
+      msg = msg.substr(0, st);
+    std::string out;
+    bool        space = false;
+    for (const char c : msg)
+      if (c == '\n' || c == ' ' || c == '\t')
+        space = !out.empty();
+      else
+        {
+          if (space)
+            out += ' ';
+          out += c;
+          space = false;
+        }
+    while (!out.empty() && (out.back() == '-' || out.back() == ' '))
+      out.pop_back();
+    return out;
+  }
+
+  /**
    * A user mistake in the input (bad .prm value, unknown name, missing file,
    * contradictory settings). Caught in main(): one message naming the
    * parameter and the fix, exit code 1, no output written.

@@ -322,7 +322,21 @@ namespace fdas
       std::size_t
       memory_consumption() const;
 
+      /// The memory this rank's grid was estimated to need before it was
+      /// allocated (checked against the machine's available memory).
+      double
+      memory_estimate_bytes() const
+      {
+        return memory_estimate;
+      }
+
     private:
+      /// Bytes this rank's grid will need (from the measured bytes per cell).
+      double
+      estimated_memory() const;
+
+      double memory_estimate = 0;
+
       /// How the ghost values of a component are made on one side of one axis.
       enum class Closure
       {

@@ -29,7 +29,8 @@ namespace fdas
     class Swimming : public Interface<dim>
     {
     public:
-      /// Declares Body, Period, Periodic tolerance, Swimming direction.
+      /// Declares Body, Period, Periodic tolerance, Swimming direction,
+      /// Reference area, Reference speed.
       static void
       declare_parameters(dealii::ParameterHandler &prm);
 
@@ -56,9 +57,9 @@ namespace fdas
         double mean_U = 0, mean_E = 0, E_f = 0, eta = 0, C_d = 0, C_w = 0;
       };
 
-      std::string            body_name;
-      double                 period = 1, tolerance = 0.02, area = 1;
-      bool                   fixed_direction = false;
+      std::string body_name;
+      double      period = 1, tolerance = 0.02, area = 1, reference_speed = 0;
+      bool        fixed_direction = false;
       dealii::Tensor<1, dim> direction;
       unsigned int           swimmer = 0;
       double                 mass    = 0;
