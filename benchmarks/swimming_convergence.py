@@ -64,7 +64,7 @@ def run(case, desc, overrides, ranks, periods):
     print("%s: %s, %d period(s), %d rank(s) ..." % (case, desc, periods, ranks),
           flush=True)
     wall, cpu, out, code = run_fdas_timed(text, "swimconv_" + case, ranks)
-    row = dict(case=case, description=desc, ranks=ranks, periods=periods, wall=wall,
+    row = dict(case=case, description=desc, ranks=ranks, wall=wall,
                cpu=cpu, commit=git_commit(), machine=machine(), **parse_point(out))
     row["period_U"] = [float(m.group(2)) for m in map(PERIOD_RE.match,
                                                        out.splitlines()) if m]

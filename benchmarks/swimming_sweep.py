@@ -10,8 +10,8 @@ result.json); a rerun skips the points
 whose result.json matches their scene text, so an interrupted sweep resumes where
 it stopped and a finished one only re-collects. The results (per point: <U>, <E>,
 E_f, the mean power P = E_f / T, eta, C_d, C_w of the last period, the spread of
-<U> over the last three periods, the period from which the motion was periodic,
-wall time) go to a CSV and a plot of <U>, P and eta against the parameter.
+<U> over the last three periods, the fraction of the last period spent moving
+backwards, the period from which the motion was periodic, wall time) go to a CSV and a plot of <U>, P and eta against the parameter.
 
 Parameters are given by their path in the .prm ('Solid/Material model/
 neo-Hookean/Shear modulus'); the value is written as an override block at the end
@@ -46,10 +46,9 @@ from fdas_bench_common import (FDAS, ROOT, failure_line, git_commit,  # noqa: E4
 
 PERIOD_RE = re.compile(r"^swimming: period (\d+): <U> = (\S+), <E> = (\S+), "
                        r"E_f = (\S+), eta = (\S+), C_d = (\S+), C_w = (\S+)")
-PERIODIC_RE = re.compile(r"^swimming: periodic .* from period (\d+)")
 PERIOD_T_RE = re.compile(r"complete period\(s\) of T = (\S+)")
 COLUMNS = ["value", "U", "E", "E_f", "P", "eta", "C_d", "C_w", "U_spread",
-           "periods", "periodic_from", "wall_s", "status"]
+           "backward", "periods", "periodic_from", "wall_s", "status"]
 
 
 def override_block(path, value):
@@ -98,22 +97,55 @@ def point_scene(base, args, value, directory):
     return text
 
 
+def periodic_from(U, tolerance=0.02):
+    """The first period (1-based) from which the <U> of consecutive periods
+    agree to TOLERANCE up to the last one (the rule of the swimming
+    postprocessor), or '' if the last two differ."""
+    first = len(U)
+    while first >= 2 and abs(U[first - 1] - U[first - 2]) <= \
+            tolerance * abs(U[first - 1]):
+        first -= 1
+    return first if first < len(U) else ""
+
+
 def parse_point(out):
     """Per-point values from an fdas log (the swimming postprocessor's lines)."""
     periods = [tuple(float(x) for x in m.groups()[1:])
                for m in map(PERIOD_RE.match, out.splitlines()) if m]
-    periodic = [int(m.group(1)) for m in map(PERIODIC_RE.match,
-                                             out.splitlines()) if m]
     T = [float(m.group(1)) for m in map(PERIOD_T_RE.search,
                                         out.splitlines()) if m]
-    row = {"periods": len(periods),
-           "periodic_from": periodic[0] if periodic else ""}
+    row = {"periods": len(periods), "T": T[0] if T else "",
+           "periodic_from": periodic_from([p[0] for p in periods])}
     if periods:
         U, E, Ef, eta, Cd, Cw = periods[-1]
         last = [p[0] for p in periods[-3:]]
         row.update(U=U, E=E, E_f=Ef, P=Ef / T[0] if T else "", eta=eta,
                    C_d=Cd, C_w=Cw, U_spread=max(last) - min(last))
     return row
+
+
+def backward_fraction(statistics, T):
+    """The fraction of the last full period [k T, (k + 1) T] in which the
+    swimmer moves backwards (swim_U < 0: against its mean direction)."""
+    if not os.path.exists(statistics):
+        return ""
+    with open(statistics) as f:
+        lines = [l.split() for l in f if not l.startswith("#")]
+    names, rows = lines[0], lines[1:]
+    if "swim_U" not in names or not rows or not T:
+        return ""
+    t = [float(r[names.index("time")]) for r in rows]
+    u = [float(r[names.index("swim_U")]) for r in rows]
+    k = int(t[-1] / T + 1e-9) - 1
+    if k < 0:
+        return ""
+    back = total = 0.0
+    for i in range(1, len(t)):
+        if k * T <= t[i - 1] and t[i] <= (k + 1) * T + 1e-9:
+            dt = t[i] - t[i - 1]
+            total += dt
+            back += dt * (0.5 * ((u[i] < 0) + (u[i - 1] < 0)))
+    return round(back / total, 3) if total > 0 else ""
 
 
 def run_point(args, base, value):
@@ -126,7 +158,15 @@ def run_point(args, base, value):
         with open(result) as f:
             done = json.load(f)
         if done.get("scene_sha1") == digest:
-            return done["row"], True
+            row = done["row"]
+            log = os.path.join(directory, "log.txt")
+            if os.path.exists(log):  # re-read: the analysis may have changed
+                with open(log) as f:
+                    row.update(parse_point(f.read()))
+                row["backward"] = backward_fraction(
+                    os.path.join(directory, "run", "statistics.txt"),
+                    row.get("T"))
+            return row, True
     prm = os.path.join(directory, "scene.prm")
     with open(prm, "w") as f:
         f.write(text)
@@ -147,6 +187,8 @@ def run_point(args, base, value):
         out = f.read()
     row = {"value": value, "wall_s": round(wall, 1)}
     row.update(parse_point(out))
+    row["backward"] = backward_fraction(
+        os.path.join(directory, "run", "statistics.txt"), row.get("T"))
     row["status"] = "ok" if code == 0 else (failure_line(out) or
                                             "exit code %d" % code)
     if code in (0, 2):  # finished, or a numerical failure: both are results

@@ -166,6 +166,17 @@ end
           stray.str());
   }
 
+  // An output directory that cannot be made: an input error, not an
+  // internal one.
+  std::ofstream("bad_input_a_file") << "not a directory\n";
+  expect_input_error("output directory is a file",
+                     base_2d + box_2d +
+                       "subsection Output\n  set Directory = "
+                       "bad_input_a_file\nend\n",
+                     "'Output/Directory': cannot create the directory "
+                     "'bad_input_a_file'");
+  std::filesystem::remove("bad_input_a_file");
+
   // Files that are not scenes: deal.II would run the defaults of an empty
   // file, and print the raw bytes of a binary one.
   std::filesystem::create_directories("bad-input-a-directory");

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -493,8 +494,21 @@ namespace fdas
           << "; dt = " << dt;
     if (fluid_solver)
       pcout << " (largest step; CFL-controlled if 'Fluid/CFL number' > 0)";
-    pcout << ", end time = " << end_time << '\n';
-    pcout << "  postprocessors: ";
+    pcout << ", end time = " << end_time;
+    // Say where the run will stop when the steps do not land on End time.
+    if (fluid_solver)
+      {
+        const double n = end_time / dt;
+        if (fluid_solver->cfl_number() > 0 ||
+            std::abs(n - std::round(n)) > 1e-8 * std::max(1.0, n))
+          pcout << " (the run stops with the first step that reaches it, at "
+                   "most one step beyond; steps are not shortened to land on "
+                   "it, which would put a spike into the body forces)";
+      }
+    else if (std::abs(n_fixed_steps * dt - end_time) > 1e-9 * end_time)
+      pcout << " (not a multiple of the time step: the run ends at t = "
+            << n_fixed_steps * dt << " after " << n_fixed_steps << " steps)";
+    pcout << "\n  postprocessors: ";
     for (const auto &n : postprocessor_names)
       pcout << n << (&n == &postprocessor_names.back() ? "" : ", ");
     pcout << "\n  output directory: " << output_dir << "\n" << std::endl;
@@ -546,10 +560,30 @@ namespace fdas
       for (auto &p : postprocessors)
         p->initialize(*this);
     }
-    // All input checked: only now create the output directory.
+    // All input checked: only now create the output directory (rank 0; all
+    // ranks learn whether it could).
+    std::string problem;
     if (is_root())
-      std::filesystem::create_directories(output_dir);
-    MPI_Barrier(mpi_communicator);
+      {
+        std::error_code error;
+        std::filesystem::create_directories(output_dir, error);
+        if (error || !std::filesystem::is_directory(output_dir))
+          problem = "cannot create the directory '" + output_dir + "' (" +
+                    (error ? error.message() :
+                             std::string("a file of that name exists")) +
+                    "); choose a path where a directory can be made";
+        else
+          {
+            const std::string probe = output_dir + "/.fdas-write-test";
+            if (!std::ofstream(probe))
+              problem = "cannot write into '" + output_dir +
+                        "'; choose a writable directory";
+            std::filesystem::remove(probe, error);
+          }
+      }
+    problem = Utilities::MPI::broadcast(mpi_communicator, problem, 0);
+    if (!problem.empty())
+      throw InputError("Output/Directory", problem);
     current_step = 0;
     if (fluid_solver)
       last_step = (end_time <= 1e-9 * std::max(dt, 1e-300));

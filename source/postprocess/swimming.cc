@@ -280,10 +280,6 @@ namespace fdas
               v.C_d = dynamic > 0 ? q_integral.F * dk / period / dynamic : 0;
               v.C_w = dynamic > 0 ? -q_integral.FL * dk / period / dynamic : 0;
               periods.push_back(v);
-              if (periodic_from < 0 && periods.size() >= 2 &&
-                  std::abs(v.mean_U - periods[periods.size() - 2].mean_U) <=
-                    tolerance * std::abs(v.mean_U))
-                periodic_from = periods.size() - 1;
               ++periods_done;
               x_period   = xe;
               q_integral = Integrands();
@@ -315,10 +311,20 @@ namespace fdas
             << ", <E> = " << periods[k].mean_E << ", E_f = " << periods[k].E_f
             << ", eta = " << periods[k].eta << ", C_d = " << periods[k].C_d
             << ", C_w = " << periods[k].C_w << "\n";
-      if (periodic_from >= 0)
-        out << "swimming: periodic (<U> within " << tolerance
-            << " of the previous period) from period " << periodic_from + 1
-            << ", t = " << periodic_from * period << "\n";
+      // Periodic from the first period after which every period's <U> is
+      // within the tolerance of the one before (a transient may pause: a
+      // single agreeing pair early on does not count).
+      std::size_t first = periods.size();
+      while (first >= 2 &&
+             std::abs(periods[first - 1].mean_U - periods[first - 2].mean_U) <=
+               tolerance * std::abs(periods[first - 1].mean_U))
+        --first;
+      const bool periodic = (first < periods.size());
+      if (periodic)
+        out << "swimming: periodic from period " << first
+            << " (t = " << (first - 1) * period
+            << "): <U> of consecutive periods " << first << " to "
+            << periods.size() << " within " << tolerance << "\n";
       else
         out << "swimming: not periodic yet (<U> changed by more than "
             << tolerance << " between the last periods); run longer\n";

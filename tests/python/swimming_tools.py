@@ -9,6 +9,8 @@
 - scripts/render_vorticity.py writes a PNG of it;
 - benchmarks/swimming_sweep.py runs two points, writes their rows, skips them
   on a rerun (their logs untouched), and reruns a point whose scene changed;
+- the periodic state is the last run of periods whose <U> agree (a pause of
+  the transient is not it);
 - the paper's swimmer scenes (prm/paper/fig4_*, fig5_*) are valid input: two
   steps of each at a coarse resolution set up the paper's box, Reynolds number,
   actuation profile and period, and a frame that follows the swimmer.
@@ -122,7 +124,15 @@ out, rows = sweep(["--override", "Time step=0.002"])
 check(out.count("finished earlier") == 0, "sweep: a changed scene reruns")
 
 sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
-from swimming_sweep import override_block, prm_values  # noqa: E402
+from swimming_sweep import override_block, periodic_from, prm_values  # noqa: E402
+
+# The periodic state: a pause of the transient (periods 2 and 3 agree, then
+# <U> grows again) is not it; the last run of agreeing periods is.
+U = [0.0644, 0.0869, 0.0858, 0.1031, 0.1168, 0.1250, 0.1286, 0.1307, 0.1317,
+     0.1319]
+check(periodic_from(U) == 7 and periodic_from(U[:5]) == "" and
+      periodic_from([0.1, 0.1]) == 1,
+      "periodic state: from the last run of periods agreeing to 2 %")
 
 for name, Re, profile, T in (("fig4_beam_sinusoidal", 500, "sinusoidal", 2),
                              ("fig4_beam_constant", 500, "constant", 2),

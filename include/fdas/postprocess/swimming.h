@@ -101,7 +101,6 @@ namespace fdas
       dealii::Tensor<1, dim>    x_start, x_period, x_last;
       unsigned int              periods_done = 0;
       std::vector<PeriodValues> periods;
-      int                       periodic_from = -1;
     };
   } // namespace Postprocess
 } // namespace fdas
