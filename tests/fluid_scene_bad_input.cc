@@ -133,6 +133,18 @@ main(int argc, char **argv)
             std::count(message.begin(), message.end(), '\n') == 1,
           "grid larger than the machine: refused with one line");
   }
+  // Expressions that are NaN or infinite somewhere: caught at setup, not
+  // blamed on the time step later.
+  expect_input_error(
+    "boundary velocity infinite on the face",
+    base +
+      "subsection Fluid\n subsection Boundary y-\n  set Velocity = 1/y; 0\n"
+      " end\nend\n",
+    "'Fluid/Boundary y-/Velocity': evaluates to NaN or infinity");
+  expect_input_error("initial velocity NaN in the grid",
+                     base + "subsection Fluid\n set Initial velocity = "
+                            "log(x - 1); 0\nend\n",
+                     "'Fluid/Initial velocity': evaluates to NaN or infinity");
   expect_input_error(
     "duplicate body names",
     base +

@@ -451,6 +451,20 @@ namespace fdas
         }
       for (unsigned int c = 0; c < dim; ++c)
         compute_wall_values(c, 0.0);
+      // A boundary expression that is NaN or infinite somewhere (e.g. 1/y on
+      // y = 0) is the scene's mistake, not the time step's.
+      for (unsigned int f = 0; f < 2 * dim; ++f)
+        if (face_type[f] == BoundaryType::velocity)
+          {
+            bool finite = true;
+            for (unsigned int c = 0; c < dim; ++c)
+              for (const double w : comp[c].wall[f])
+                finite = finite && std::isfinite(w);
+            if (dealii::Utilities::MPI::min(finite ? 1 : 0, mpi_comm) == 0)
+              throw InputError("Fluid/" + face_name(f) + "/Velocity",
+                               "evaluates to NaN or infinity on the face at "
+                               "t = 0; change the expression");
+          }
       if (any_velocity && !any_outflow)
         {
           double net = 0, total = 0;
@@ -762,12 +776,25 @@ namespace fdas
         {
           Component &C = comp[c];
           std::fill(C.u.begin(), C.u.end(), 0.0);
+          dealii::Point<dim> bad;
+          bool               finite = true;
           for_each_index<dim>(C.begin,
                               C.end,
                               [&](const std::array<int, dim> &l) {
-                                C.u[C.lat.index(l)] =
-                                  u0.value(C.lat.position(l), c);
+                                const double v = u0.value(C.lat.position(l), c);
+                                if (!std::isfinite(v) && finite)
+                                  finite = false, bad = C.lat.position(l);
+                                C.u[C.lat.index(l)] = v;
                               });
+          if (dealii::Utilities::MPI::min(finite ? 1 : 0, mpi_comm) == 0)
+            {
+              std::ostringstream s;
+              s << "evaluates to NaN or infinity";
+              if (!finite)
+                s << " at (" << bad << ")";
+              s << "; change the expression";
+              throw InputError("Fluid/Initial velocity", s.str());
+            }
           C.conv_old.clear();
         }
       update_ghosts();
@@ -780,9 +807,15 @@ namespace fdas
       const dealii::Function<dim> &p0)
     {
       const std::array<int, dim> lo = cells_begin(), hi = cells_end();
+      bool                       finite = true;
       for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
         p[plat.index(l)] = p0.value(plat.position(l));
+        finite           = finite && std::isfinite(p[plat.index(l)]);
       });
+      if (dealii::Utilities::MPI::min(finite ? 1 : 0, mpi_comm) == 0)
+        throw InputError("Fluid/Initial pressure",
+                         "evaluates to NaN or infinity in the grid; change "
+                         "the expression");
       fill_pressure_ghosts(p);
     }
 
