@@ -8,7 +8,8 @@ Cases (each PERIODS periods, the grid following the swimmer):
   grid:   h = 1/64 (beam 64 x 2), 1/128 (128 x 4), 1/256 (the paper's, 160 x 8; on
           --ranks-fine ranks) in the paper's 16 x 2 box;
   domain: 8 x 2 and 16 x 4 (beam head at 1/8 of the length as in 16 x 2) at h = 1/128;
-  step:   Time step 0.002 (half the scenes' 0.004, CFL 0.4 in both) at h = 1/128.
+  step:   half the time step (Time step 0.002 and CFL 0.2 against 0.004 and 0.4) at
+          h = 1/128.
 Per case: <U> of every period, the last period's <U> and <E>, steps, wall and CPU
 time. Runs are kept in build/bench-scratch/swimconv_<case>.json; --only a,b runs
 those cases, --render-only rewrites the page from the kept runs.
@@ -50,8 +51,9 @@ def cases(ranks_fine):
                  ranks_fine),
         "box8x2": ("8 x 2, h = 1/128", resolution(128) + box(8, 2, 128), 1),
         "box16x4": ("16 x 4, h = 1/128", resolution(128) + box(16, 4, 128), 1),
-        "dt002": ("16 x 2, h = 1/128, time step 0.002",
-                  resolution(128) + [("Time step", 0.002)], 1),
+        "dt2": ("16 x 2, h = 1/128, half the time step (0.002, CFL 0.2)",
+                resolution(128) + [("Time step", 0.002),
+                                   ("Fluid/CFL number", 0.2)], 1),
     }
 
 
@@ -84,7 +86,7 @@ def render():
             with open(os.path.join(SCRATCH, f)) as fh:
                 r = json.load(fh)
             rows[r["case"]] = r
-    order = [c for c in ("h64", "h128", "h256", "box8x2", "box16x4", "dt002")
+    order = [c for c in ("h64", "h128", "h256", "box8x2", "box16x4", "dt2")
              if c in rows]
     if not order:
         raise SystemExit("swimming_convergence: no runs in %s" % SCRATCH)

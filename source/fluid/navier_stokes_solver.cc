@@ -20,30 +20,6 @@ namespace fdas
   {
     namespace
     {
-      // Calls f(l, count) for every row along x of [lo, hi): l is the row's
-      // first index; every lattice has stride 1 along x, so the row is
-      // contiguous.
-      template <int dim, typename F>
-      inline void
-      for_rows(const std::array<int, dim> &lo,
-               const std::array<int, dim> &hi,
-               F                         &&f)
-      {
-        std::array<int, dim> l     = lo;
-        const int            count = hi[0] - lo[0];
-        if constexpr (dim == 2)
-          {
-            for (l[1] = lo[1]; l[1] < hi[1]; ++l[1])
-              f(l, count);
-          }
-        else
-          {
-            for (l[2] = lo[2]; l[2] < hi[2]; ++l[2])
-              for (l[1] = lo[1]; l[1] < hi[1]; ++l[1])
-                f(l, count);
-          }
-      }
-
       // Calls f(line, base, l) for every grid line along axis d of the whole
       // stored lattice: base is the storage index of logical l[d] = 0, l holds
       // the logical indices of the other axes.
@@ -760,7 +736,7 @@ namespace fdas
 
 
     template <int dim>
-    Lattice<dim>
+    const Lattice<dim> &
     NavierStokesSolver<dim>::lattice(const unsigned int c) const
     {
       return c < dim ? comp[c].lat : plat;

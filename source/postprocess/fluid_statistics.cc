@@ -51,7 +51,7 @@ namespace fdas
         for (unsigned int c = 0; c < dim; ++c)
           {
             unknowns<dim>(*fluid, c, lo, hi);
-            const auto  L = fluid->lattice(c);
+            const auto &L = fluid->lattice(c);
             const auto &u = fluid->velocity(c);
             for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
               ke += 0.5 * u[L.index(l)] * u[L.index(l)] * hd;
@@ -63,7 +63,7 @@ namespace fdas
           double d = 0;
           for (unsigned int c = 0; c < dim; ++c)
             {
-              const auto           L = fluid->lattice(c);
+              const auto          &L = fluid->lattice(c);
               const auto          &u = fluid->velocity(c);
               std::array<int, dim> r = l;
               r[c] += 1;
@@ -183,7 +183,7 @@ namespace fdas
         for (unsigned int c = 0; c < dim; ++c)
           {
             unknowns<dim>(*fluid, c, lo, hi);
-            const auto  L = fluid->lattice(c);
+            const auto &L = fluid->lattice(c);
             const auto &u = fluid->velocity(c);
             for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
               const double e =

@@ -134,7 +134,7 @@ namespace fdas
                     double v = 0;
                     if (c < dim)
                       {
-                        const auto           L = fluid.lattice(c);
+                        const auto          &L = fluid.lattice(c);
                         std::array<int, dim> r = l;
                         r[c] += 1;
                         v = 0.5 * (fluid.velocity(c)[L.index(l)] +
@@ -149,7 +149,7 @@ namespace fdas
             {
               out
                 << "<DataArray type=\"Float64\" Name=\"pressure\" format=\"ascii\">\n";
-              const auto L = fluid.lattice(dim);
+              const auto &L = fluid.lattice(dim);
               for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
                 out << fluid.pressure()[L.index(l)] << ' ';
               });

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <vector>
 
 namespace fdas
 {
@@ -30,66 +31,98 @@ namespace fdas
       };
 
       /// The integrals over this rank's cells, summed over the ranks; omega
-      /// and u are averaged to the cell centres for the Lamb vector.
+      /// and u are averaged to the cell centres for the Lamb vector. Row by
+      /// row on the storage (every lattice has stride 1 along x): this runs
+      /// at every statistics step of a swimmer.
       template <int dim>
       FluidIntegrals<dim>
       fluid_integrals(const Fluid::NavierStokesSolver<dim> &fluid)
       {
-        const double         h = fluid.grid().h(), hd = std::pow(h, dim);
+        const double h = fluid.grid().h(), hd = std::pow(h, dim), ih = 1 / h;
         FluidIntegrals<dim>  r;
         std::array<int, dim> lo, hi;
+        double               ke = 0;
         for (unsigned int c = 0; c < dim; ++c)
           {
             unknowns<dim>(fluid, c, lo, hi);
-            const auto  L = fluid.lattice(c);
-            const auto &u = fluid.velocity(c);
-            Fluid::for_each_index<dim>(
-              lo, hi, [&](const std::array<int, dim> &l) {
-                r.kinetic_energy += 0.5 * u[L.index(l)] * u[L.index(l)] * hd;
+            const auto   &L = fluid.lattice(c);
+            const double *u = fluid.velocity(c).data();
+            Fluid::for_rows<dim>(
+              lo, hi, [&](const std::array<int, dim> &l, const int count) {
+                const double *ur = u + L.index(l);
+                for (int m = 0; m < count; ++m)
+                  ke += ur[m] * ur[m];
               });
           }
-        constexpr unsigned int n_omega = (dim == 2 ? 1 : 3);
-        double                 omega2  = 0;
+        r.kinetic_energy = 0.5 * ke * hd;
+
+        constexpr unsigned int             n_omega = (dim == 2 ? 1 : 3);
+        double                             omega2  = 0;
+        std::vector<double>                edge;
+        std::array<std::vector<double>, 3> w; // omega at the cell centres
+        std::array<std::vector<double>, 3> v; // u at the cell centres
         cells<dim>(fluid, lo, hi);
-        Fluid::for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
-          dealii::Tensor<1, 3> w, v;
-          for (unsigned int k = 0; k < n_omega; ++k)
-            {
-              const double wk = vorticity<dim>(fluid, l, k);
-              omega2 += wk * wk * hd;
-              // The four edges around the cell centre along k.
-              const unsigned int i     = (dim == 2 ? 0 : (k + 1) % 3),
-                                 j     = (dim == 2 ? 1 : (k + 2) % 3);
-              std::array<int, dim> m   = l;
-              double               sum = 0;
-              for (int a = 0; a < 2; ++a)
-                for (int b = 0; b < 2; ++b)
-                  {
-                    m = l;
-                    m[i] += a;
-                    m[j] += b;
-                    sum += vorticity<dim>(fluid, m, k);
-                  }
-              w[dim == 2 ? 2 : k] = 0.25 * sum;
-            }
-          for (unsigned int c = 0; c < dim; ++c)
-            {
-              const auto           L = fluid.lattice(c);
-              const auto          &u = fluid.velocity(c);
-              std::array<int, dim> n = l;
-              n[c] += 1;
-              v[c] = 0.5 * (u[L.index(l)] + u[L.index(n)]);
-            }
-          const dealii::Tensor<1, 3> lamb = dealii::cross_product_3d(w, v);
-          for (unsigned int c = 0; c < dim; ++c)
-            r.lamb[c] += lamb[c] * hd;
-        });
+        Fluid::for_rows<dim>(
+          lo, hi, [&](const std::array<int, dim> &l, const int count) {
+            edge.resize(count);
+            for (unsigned int k = 0; k < n_omega; ++k)
+              {
+                // omega_k = d u_j/d x_i - d u_i/d x_j on the edges along k
+                // (fluid_fields.h), the four around the cell centre.
+                const unsigned int i = (dim == 2 ? 0 : (k + 1) % 3),
+                                   j = (dim == 2 ? 1 : (k + 2) % 3);
+                const auto   &Li = fluid.lattice(i), &Lj = fluid.lattice(j);
+                const double *ui         = fluid.velocity(i).data(),
+                             *uj         = fluid.velocity(j).data();
+                const std::ptrdiff_t sji = Lj.stride[i], sij = Li.stride[j];
+                w[k].assign(count, 0.0);
+                for (int a = 0; a < 2; ++a)
+                  for (int b = 0; b < 2; ++b)
+                    {
+                      std::array<int, dim> e = l;
+                      e[i] += a;
+                      e[j] += b;
+                      const double *pj = uj + Lj.index(e),
+                                   *pi = ui + Li.index(e);
+                      for (int m = 0; m < count; ++m)
+                        edge[m] =
+                          ((pj[m] - pj[m - sji]) - (pi[m] - pi[m - sij])) * ih;
+                      if (a == 0 && b == 0)
+                        for (int m = 0; m < count; ++m)
+                          omega2 += edge[m] * edge[m];
+                      for (int m = 0; m < count; ++m)
+                        w[k][m] += 0.25 * edge[m];
+                    }
+              }
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                const auto       &L  = fluid.lattice(c);
+                const double     *p  = fluid.velocity(c).data() + L.index(l);
+                const std::size_t sc = L.stride[c];
+                v[c].resize(count);
+                for (int m = 0; m < count; ++m)
+                  v[c][m] = 0.5 * (p[m] + p[m + sc]);
+              }
+            // The Lamb vector omega x u (2D: omega = (0, 0, w)).
+            for (int m = 0; m < count; ++m)
+              if constexpr (dim == 2)
+                {
+                  r.lamb[0] -= w[0][m] * v[1][m];
+                  r.lamb[1] += w[0][m] * v[0][m];
+                }
+              else
+                {
+                  r.lamb[0] += w[1][m] * v[2][m] - w[2][m] * v[1][m];
+                  r.lamb[1] += w[2][m] * v[0][m] - w[0][m] * v[2][m];
+                  r.lamb[2] += w[0][m] * v[1][m] - w[1][m] * v[0][m];
+                }
+          });
         const MPI_Comm comm = fluid.communicator();
         r.kinetic_energy = dealii::Utilities::MPI::sum(r.kinetic_energy, comm);
-        r.dissipation =
-          dealii::Utilities::MPI::sum(omega2, comm) / fluid.reynolds_number();
+        r.dissipation    = dealii::Utilities::MPI::sum(omega2 * hd, comm) /
+                        fluid.reynolds_number();
         for (unsigned int c = 0; c < dim; ++c)
-          r.lamb[c] = dealii::Utilities::MPI::sum(r.lamb[c], comm);
+          r.lamb[c] = dealii::Utilities::MPI::sum(r.lamb[c] * hd, comm);
         return r;
       }
     } // namespace

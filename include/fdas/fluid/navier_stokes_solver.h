@@ -168,7 +168,7 @@ namespace fdas
 
       /// Lattice of velocity component @p c, or of the pressure for @p c ==
       /// dim.
-      Lattice<dim>
+      const Lattice<dim> &
       lattice(const unsigned int c) const;
 
       /// Logical range [begin, end) of this rank's unknowns of component @p c

@@ -60,7 +60,7 @@ namespace fdas
                          j    = (dim == 2 ? 1 : (k + 2) % 3);
       const double         ih = 1.0 / fluid.grid().h();
       std::array<int, dim> m  = l;
-      const auto           Li = fluid.lattice(i), Lj = fluid.lattice(j);
+      const auto          &Li = fluid.lattice(i), &Lj = fluid.lattice(j);
       const auto          &ui = fluid.velocity(i), &uj = fluid.velocity(j);
       m[i] -= 1;
       const double duj_dxi = (uj[Lj.index(l)] - uj[Lj.index(m)]) * ih;
