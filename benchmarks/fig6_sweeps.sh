@@ -5,7 +5,9 @@
 # modulus G and the active length delta, 10 periods per point, at the sweep
 # resolution h = 1/128 (2048 x 256 grid, beam 128 x 4; the paper's is 1/256,
 # doc/swimming_sweeps.md compares). Resumable: rerun to finish or re-collect.
-# About 3 CPU hours (2-core machine: about 1.5 hours wall).
+# About 2 CPU hours on a 2-core machine (one hour wall). The values are few
+# because of that budget; add more to --values and rerun (finished points are
+# kept).
 set -e
 cd "$(dirname "$0")/.."
 SWEEP="/usr/bin/python3 benchmarks/swimming_sweep.py prm/paper/fig4_beam_sinusoidal.prm"
@@ -22,10 +24,10 @@ $SWEEP --name T "$@" --parameter "$STRETCH/Period" \
 # G and delta: 10 periods of T = 2 (as the scene); their base point (G 1000,
 # delta 0.4) is the T = 2 point of the period sweep, not run again.
 $SWEEP --name G "$@" --parameter "Solid/Material model/neo-Hookean/Shear modulus" \
-  --values 100,200,400,600,900,1600 \
+  --values 700,400,100 \
   --label "shear modulus G" --title "Fig. 6b, e: stiffness sweep (T 2, delta 0.4)" \
   --csv doc/swimming_sweep_G.csv --plot doc/swimming_sweep_G.png
 $SWEEP --name delta "$@" --parameter "$STRETCH/Active length" \
-  --values 0.7,0.6,0.5,0.3,0.2 \
+  --values 0.7,0.5,0.3 \
   --label "active length delta" --title "Fig. 6c, f: active-length sweep (T 2, G 1000)" \
   --csv doc/swimming_sweep_delta.csv --plot doc/swimming_sweep_delta.png

@@ -59,7 +59,7 @@ def table(rows, label):
             fmt(r["value"]), fmt(r["U"]), fmt(r["E"]), fmt(r["P"]), fmt(r["eta"], 3),
             fmt(r["C_d"], 2), fmt(r["C_w"], 2), fmt(r.get("backward", "")),
             fmt(r.get("periodic_from", "")) if r.get("periodic_from", "") != "" else
-            "not yet", fmt(r["wall_s"], 3)))
+            "not yet", "%.0f" % r["wall_s"]))
     return L
 
 
