@@ -78,7 +78,7 @@ def render():
              first["machine"], first["commit"], first["t_end"]), "",
          "Per step in ms, from fdas's timers (setup and FFTW planning excluded); "
          "*steps/s* = 1 / (fluid + solid + coupling + postprocess); *to periodic* = "
-         "%d periods of T = %g at the steps per time unit of the 3-period convergence "
+         "%d periods of T = %g at the steps per time unit of the 2-period convergence "
          "run (doc/swimming_convergence.md) times this step cost." % (PERIODS, T), "",
          "| grid | beam | ranks | steps | fluid | solid | coupling | postprocess | "
          "step | **steps/s** | steps per time unit | to periodic [min] |",

@@ -4,11 +4,10 @@
 Takes a scene (.prm with the `swimming` postprocessor), one parameter and a list
 of values, and runs one fdas per value: a queue of --jobs runs at a time (default:
 the machine's cores / --ranks), started in the order given (list the longest
-first). Each point lives in WORKDIR/NAME/<value>/ (its
-scene.prm, log.txt, the run's output in run/ and, once finished,
-result.json); a rerun skips the points
-whose result.json matches their scene text, so an interrupted sweep resumes where
-it stopped and a finished one only re-collects. The results (per point: <U>, <E>,
+first). Each point lives in WORKDIR/NAME/<value>/ (its scene.prm, log.txt, the
+run's output in run/ and, once finished, result.json); a rerun skips the points
+whose result.json matches their scene's entries (comments do not count), so an
+interrupted sweep resumes where it stopped and a finished one only re-collects. The results (per point: <U>, <E>,
 E_f, the mean power P = E_f / T, eta, C_d, C_w of the last period, the spread of
 <U> over the last three periods, the fraction of the last period spent moving
 backwards, the period from which the motion was periodic, wall time) go to a CSV and a plot of <U>, P and eta against the parameter.
@@ -152,12 +151,23 @@ def run_point(args, base, value):
     directory = os.path.join(args.workdir, args.name, fmt(value))
     os.makedirs(directory, exist_ok=True)
     text = point_scene(base, args, value, directory)
-    digest = hashlib.sha1(text.encode()).hexdigest()
+    # A point is finished if its result.json belongs to the scene.prm beside it
+    # (the digest stored with it) and that scene sets the same entries to the
+    # same values as this one: editing the scene's comments keeps its points.
+    def values_digest(t):
+        return hashlib.sha1(json.dumps(sorted(prm_values(t).items()))
+                            .encode()).hexdigest()
+    digest = values_digest(text)
     result = os.path.join(directory, "result.json")
-    if os.path.exists(result):
+    prm = os.path.join(directory, "scene.prm")
+    if os.path.exists(result) and os.path.exists(prm):
         with open(result) as f:
             done = json.load(f)
-        if done.get("scene_sha1") == digest:
+        with open(prm) as f:
+            stored = f.read()
+        if (done.get("scene_sha1") in (hashlib.sha1(stored.encode()).hexdigest(),
+                                       values_digest(stored)) and
+                prm_values(stored) == prm_values(text)):
             row = done["row"]
             log = os.path.join(directory, "log.txt")
             if os.path.exists(log):  # re-read: the analysis may have changed

@@ -47,6 +47,19 @@ def argmax(rows, key):
     return max(rows, key=lambda r: abs(r[key])) if rows else None
 
 
+def bracket(rows, key, paper):
+    """Whether the sampled maximum of |key| brackets the paper's value: a smooth
+    curve's maximum lies between the neighbours of its largest sample."""
+    i = max(range(len(rows)), key=lambda k: abs(rows[k][key]))
+    lo = rows[i - 1]["value"] if i > 0 else -float("inf")
+    hi = rows[i + 1]["value"] if i + 1 < len(rows) else float("inf")
+    inside = lo < paper < hi
+    span = "between %s and %s" % (fmt(lo) if i > 0 else "-", fmt(hi) if i + 1 <
+                                  len(rows) else "the largest value")
+    return ("consistent (the maximum lies %s)" % span if inside else
+            "no (the maximum lies %s)" % span)
+
+
 def fmt(x, d=4):
     return "-" if x in ("", None) else ("%.*g" % (d, x) if isinstance(x, float) else str(x))
 
@@ -118,8 +131,7 @@ def main():
         R.append("| Fig. 6a: fastest near T = 1.3 | fastest of T = %s at T = %g "
                  "(<U> %.3f) | %s |" % (", ".join(fmt(r["value"]) for r in T),
                                        m["value"], m["U"],
-                                       "yes" if abs(m["value"] - 1.3) <= 0.35 else
-                                       "no"))
+                                       bracket(T, "U", 1.3)))
         ends = [r for r in T if r["value"] < 0.75 or r["value"] > 2.5]
         R.append("| Fig. 6a: no directional motion for T < 0.5 or T > 2.5 | %s | see "
                  "discussion |" % "; ".join(
@@ -130,7 +142,7 @@ def main():
         m = argmax(G, "U")
         R.append("| Fig. 6b: fastest near G = 900 | fastest of G = %s at G = %g (<U> "
                  "%.3f) | %s |" % (", ".join(fmt(r["value"]) for r in G), m["value"],
-                                   m["U"], "yes" if 600 <= m["value"] <= 1200 else "no"))
+                                   m["U"], bracket(G, "U", 900)))
         soft = [r for r in G if r["value"] < 200]
         R.append("| Fig. 6b: back-and-forth motion for G < 200 | %s | %s |" % (
             "; ".join("G = %g: backward %s of the period, <U> %.3f" % (
@@ -148,23 +160,24 @@ def main():
         R.append("| Fig. 6c: fastest near delta = 0.5 | fastest of delta = %s at "
                  "delta = %g (<U> %.3f) | %s |" % (
                      ", ".join(fmt(r["value"]) for r in D), m["value"], m["U"],
-                     "yes" if abs(m["value"] - 0.5) <= 0.1 else "no"))
+                     bracket(D, "U", 0.5) + "; last periods, see the discussion"))
         long_ = [r for r in D if r["value"] > 0.6]
         R.append("| Fig. 6c: non-periodic, asymmetric motion for delta > 0.6 | %s | "
                  "see discussion |" % ("; ".join(
-                     "delta = %g: periodic from %s, spread of <U> over the last 3 "
-                     "periods %.3f" % (r["value"], fmt(r.get("periodic_from", ""))
-                                       if r.get("periodic_from", "") != "" else
-                                       "(not periodic)", r["U_spread"])
+                     "delta = %g: %s, spread of <U> over the last 3 periods %.3f, "
+                     "<U> %.3f" % (r["value"], "periodic from period %s" %
+                                   fmt(r.get("periodic_from", ""))
+                                   if r.get("periodic_from", "") != "" else
+                                   "not periodic after 10 periods", r["U_spread"],
+                                   r["U"])
                      for r in long_) or "-"))
-    for rows, name, paper, tol in ((T, "T", 1.1, 0.35), (G, "G", 400, 250),
-                                   (D, "delta", 0.3, 0.1)):
+    for rows, name, paper in ((T, "T", 1.1), (G, "G", 400), (D, "delta", 0.3)):
         if rows:
             m = argmax(rows, "eta")
-            R.append("| Fig. 6d-f: most efficient near %s = %g | most efficient at "
-                     "%s = %g (eta %.4f) | %s |" % (
+            R.append("| Fig. 6d-f: most efficient near %s = %g | most efficient of "
+                     "the samples at %s = %g (eta %.4f) | %s |" % (
                          name, paper, name, m["value"], m["eta"],
-                         "yes" if abs(m["value"] - paper) <= tol else "no"))
+                         bracket(rows, "eta", paper)))
     L += R + [""]
     for rows, label, title in ((T, "T", "Period sweep (Fig. 6a, d)"),
                                (G, "G", "Stiffness sweep (Fig. 6b, e)"),
