@@ -154,9 +154,9 @@ def main():
     p.add_argument("--render-only", action="store_true")
     args = p.parse_args()
     if not args.render_only:
-        todo = cases(args.ranks_fine)
-        for c in (args.only.split(",") if args.only else todo):
-            desc, overrides, ranks = todo[c]
+        planned = cases(args.ranks_fine)
+        for c in (args.only.split(",") if args.only else planned):
+            desc, overrides, ranks = planned[c]
             run(c, desc, overrides, ranks, args.periods)
     render()
 

@@ -122,9 +122,9 @@ def main():
     p.add_argument("--render-only", action="store_true")
     args = p.parse_args()
     if not args.render_only:
-        todo = cases()
-        for c in (args.only.split(",") if args.only else todo):
-            n, ranks = todo[c]
+        planned = cases()
+        for c in (args.only.split(",") if args.only else planned):
+            n, ranks = planned[c]
             run(c, n, ranks, args.time)
     render()
 
