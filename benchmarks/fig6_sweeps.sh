@@ -24,10 +24,10 @@ $SWEEP --name T "$@" --parameter "$STRETCH/Period" \
 # G and delta: 10 periods of T = 2 (as the scene); their base point (G 1000,
 # delta 0.4) is the T = 2 point of the period sweep, not run again.
 $SWEEP --name G "$@" --parameter "Solid/Material model/neo-Hookean/Shear modulus" \
-  --values 700,400,100 \
+  --values 700,400,200,100 \
   --label "shear modulus G" --title "Fig. 6b, e: stiffness sweep (T 2, delta 0.4)" \
   --csv doc/swimming_sweep_G.csv --plot doc/swimming_sweep_G.png
 $SWEEP --name delta "$@" --parameter "$STRETCH/Active length" \
-  --values 0.7,0.5,0.3 \
+  --values 0.7,0.6,0.5,0.3 \
   --label "active length delta" --title "Fig. 6c, f: active-length sweep (T 2, G 1000)" \
   --csv doc/swimming_sweep_delta.csv --plot doc/swimming_sweep_delta.png

@@ -15,6 +15,7 @@ import os
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DOC = os.path.join(ROOT, "doc")
+FAILED = {}  # CSV name -> the points that stopped (no period values)
 
 
 def read(name):
@@ -31,6 +32,7 @@ def read(name):
                 r[k] = float(v)
             except (TypeError, ValueError):
                 pass
+    FAILED[name] = [r for r in rows if r.get("U", "") == ""]
     return [r for r in rows if r.get("U", "") != ""], header
 
 
@@ -179,11 +181,16 @@ def main():
                          name, paper, name, m["value"], m["eta"],
                          bracket(rows, "eta", paper)))
     L += R + [""]
-    for rows, label, title in ((T, "T", "Period sweep (Fig. 6a, d)"),
-                               (G, "G", "Stiffness sweep (Fig. 6b, e)"),
-                               (D, "delta", "Active-length sweep (Fig. 6c, f)")):
+    for rows, label, title, csv_name in (
+            (T, "T", "Period sweep (Fig. 6a, d)", "swimming_sweep_T.csv"),
+            (G, "G", "Stiffness sweep (Fig. 6b, e)", "swimming_sweep_G.csv"),
+            (D, "delta", "Active-length sweep (Fig. 6c, f)",
+             "swimming_sweep_delta.csv")):
         if rows:
             L += ["## " + title, ""] + table(rows, label) + [""]
+            for r in FAILED.get(csv_name, []):
+                L += ["Stopped, %s = %s: %s" % (label, fmt(r["value"]),
+                                                 r["status"]), ""]
     if F4 or F5:
         L += ["## Figs. 4 and 5", ""]
         rows = []
