@@ -4,7 +4,7 @@
 // fluid_step_cost.py).
 //   make fluid_step_cost && [mpirun -np 2] ./benchmarks/fluid_step_cost
 //     [--grids 128x128,256x256,32x32x32,...] [--cases periodic,walls,channel]
-//     [--blocks B] [--seconds S]
+//     [--blocks B] [--seconds S] [--fftw-threads T]
 // Prints one "result:" line per grid and case (key=value, times in ms).
 //
 // Per grid: the solver is made with the scenes' defaults (FFTW_MEASURE, one
@@ -78,6 +78,9 @@ namespace
     return n;
   }
 
+  // FFTW threads of every solver (the `FFTW threads` parameter).
+  unsigned int fftw_threads = 1;
+
   // Fluid parameter text: box n[0] h x n[1] h (x n[2] h) with h = 1 / n[1].
   template <int dim>
   std::string
@@ -91,7 +94,8 @@ namespace
     std::string text =
       "subsection Fluid\n set Reynolds number = 100\n"
       " set Time step = " +
-      num(0.1 * h) + "\n subsection Grid\n  set Box size = " + box +
+      num(0.1 * h) + "\n set Threads = " + std::to_string(fftw_threads) +
+      "\n subsection Grid\n  set Box size = " + box +
       "\n  set Cells along x = " + std::to_string(n[0]) + "\n end\n";
     auto face = [&](const std::string &f,
                     const std::string &type,
@@ -355,9 +359,10 @@ namespace
           g << (a ? "x" : "") << n[a];
         std::cout << std::setprecision(4) << "result: dim=" << dim
                   << " grid=" << g.str() << " case=" << kind
-                  << " ranks=" << n_rank << " N=" << N
-                  << " steps_per_block=" << steps << " blocks=" << blocks
-                  << " wall_step_ms=" << step << " cpu_step_ms="
+                  << " ranks=" << n_rank << " threads=" << fftw_threads
+                  << " N=" << N << " steps_per_block=" << steps
+                  << " blocks=" << blocks << " wall_step_ms=" << step
+                  << " cpu_step_ms="
                   << min_of([](const Block &k) { return k.cpu_step; })
                   << " parts_total_cpu_ms=" << p_total
                   << " explicit_ms=" << p_expl << " viscous_ms=" << p_visc
@@ -412,6 +417,8 @@ main(int argc, char **argv)
         blocks = std::stoi(value);
       else if (key == "--seconds")
         seconds = std::stod(value);
+      else if (key == "--fftw-threads")
+        fftw_threads = std::stoi(value);
       else
         {
           std::cerr << "unknown option " << key << std::endl;

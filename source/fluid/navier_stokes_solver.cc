@@ -1,3 +1,4 @@
+#include <deal.II/base/multithread_info.h>
 #include <deal.II/base/patterns.h>
 #include <deal.II/base/utilities.h>
 
@@ -8,10 +9,12 @@
 #include <fdas/fluid/navier_stokes_solver.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 namespace fdas
@@ -144,11 +147,12 @@ namespace fdas
           Patterns::Selection("estimate|measure"),
           "FFTW planner effort for the plans made once at start-up.");
         prm.declare_entry(
-          "FFTW threads",
+          "Threads",
           "1",
           Patterns::Integer(1, 256),
-          "Threads for the FFTW transforms (on one machine two threads beat two "
-          "MPI ranks, see DESIGN.md).");
+          "Threads per MPI rank for the FFTW transforms, the tridiagonal solves "
+          "and the grid passes (on one machine, threads beat MPI ranks: "
+          "doc/swimming_performance.md).");
         prm.enter_subsection("Grid");
         Grid<dim>::declare_parameters(prm);
         prm.leave_subsection();
@@ -202,7 +206,7 @@ namespace fdas
       cfl_bound  = prm.get_double("Maximum CFL");
       fftw_flags =
         (prm.get("FFTW planning") == "measure" ? FFTW_MEASURE : FFTW_ESTIMATE);
-      fftw_threads = prm.get_integer("FFTW threads");
+      n_threads = prm.get_integer("Threads");
       if (cfl_target > cfl_bound)
         throw InputError(
           "Fluid/CFL number",
@@ -305,7 +309,11 @@ namespace fdas
     {
       const double      h             = the_grid.h();
       static const bool threads_ready = (fftw_init_threads() != 0);
-      fftw_plan_with_nthreads(threads_ready ? int(fftw_threads) : 1);
+      fftw_plan_with_nthreads(threads_ready ? int(n_threads) : 1);
+      // deal.II's task scheduler runs the grid passes; MPI_InitFinalize
+      // limited it to one thread.
+      if (n_threads > dealii::MultithreadInfo::n_threads())
+        dealii::MultithreadInfo::set_thread_limit(n_threads);
       std::array<bool, dim> periodic;
       for (unsigned int d = 0; d < dim; ++d)
         periodic[d] = face_type[2 * d] == BoundaryType::periodic;
@@ -370,6 +378,7 @@ namespace fdas
           C.conv.assign(C.lat.size(), 0.0);
           C.conv_old.clear();
           C.force.assign(C.lat.size(), 0.0);
+          C.solver.set_threads(n_threads);
           C.solver.reinit(ops,
                           fftw_flags,
                           mpi_comm,
@@ -405,6 +414,7 @@ namespace fdas
                                                            Closure::cell_linear);
             }
         }
+      poisson.set_threads(n_threads);
       poisson.reinit(pops,
                      fftw_flags,
                      mpi_comm,
@@ -875,14 +885,20 @@ namespace fdas
       for (unsigned int c = 0; c < dim; ++c)
         {
           double           m = 0;
+          std::mutex       m_mutex;
           const Component &C = comp[c];
-          for_rows<dim>(C.begin,
-                        C.end,
-                        [&](const std::array<int, dim> &l, const int count) {
-                          const double *ur = C.u.data() + C.lat.index(l);
-                          for (int i = 0; i < count; ++i)
-                            m = std::max(m, std::abs(ur[i] - U[c]));
-                        });
+          for_rows_threaded<dim>(
+            C.begin,
+            C.end,
+            n_threads,
+            [&](const std::array<int, dim> &l, const int count, std::size_t) {
+              const double *ur = C.u.data() + C.lat.index(l);
+              double        r  = 0;
+              for (int i = 0; i < count; ++i)
+                r = std::max(r, std::abs(ur[i] - U[c]));
+              std::lock_guard<std::mutex> lock(m_mutex);
+              m = std::max(m, r);
+            });
           if (the_grid.n_ranks() > 1)
             m = dealii::Utilities::MPI::max(m, mpi_comm);
           speed += m;
@@ -1043,51 +1059,75 @@ namespace fdas
           double           *buf = C.solver.data();
           const std::size_t sc  = L.stride[c];
           const std::size_t ps  = plat.stride[c];
-          std::size_t       q   = 0;
           const double     *F   = C.force.data();
           const double      Uc  = U[c];
-          for_rows<dim>(
+          // The other directions d != c: transport velocity u_d, its strides
+          // and the stride of u_c along d.
+          std::array<const double *, dim - 1> ud;
+          std::array<std::size_t, dim - 1>    sdd, sdc, scd;
+          std::array<double, dim - 1>         Ud;
+          for (unsigned int d = 0, k = 0; d < dim; ++d)
+            if (d != c)
+              {
+                ud[k]  = comp[d].u.data();
+                sdd[k] = comp[d].lat.stride[d];
+                sdc[k] = comp[d].lat.stride[c];
+                scd[k] = L.stride[d];
+                Ud[k]  = U[d];
+                ++k;
+              }
+          for_rows_threaded<dim>(
             C.begin,
             C.end,
-            [&](const std::array<int, dim> &l, const int count) {
-              const std::size_t a0  = L.index(l);
-              const std::size_t p0  = plat.index(l);
-              double           *out = buf + q;
-              const double     *ur  = u + a0;
-              double           *Nr  = N + a0;
-              q += count;
-              // d == c: fluxes at the cell centres on either side of the face;
-              // out holds the Laplacian until the last pass.
+            n_threads,
+            [&](const std::array<int, dim> &l,
+                const int                   count,
+                const std::size_t           q) {
+              const std::size_t                a0  = L.index(l);
+              const std::size_t                p0  = plat.index(l);
+              double                          *out = buf + q;
+              const double                    *ur  = u + a0;
+              double                          *Nr  = N + a0;
+              const double                    *Nor = No + a0;
+              const double                    *Fr  = F + a0;
+              const double                    *pr  = p.data() + p0;
+              std::array<std::size_t, dim - 1> od;
+              for (unsigned int k = 0; k < dim - 1; ++k)
+                od[k] = comp[k < c ? k : k + 1].lat.index(l);
+              // The Laplacian of u_c at i (the same sums in the same order
+              // wherever it is evaluated).
+              auto laplacian = [&](const int i) {
+                double lap = ur[i + sc] - 2 * ur[i] + ur[i - sc];
+                for (unsigned int k = 0; k < dim - 1; ++k)
+                  lap += ur[i + scd[k]] - 2 * ur[i] + ur[i - scd[k]];
+                return lap;
+              };
+              // One fused pass: the conservative convection N (d == c: fluxes
+              // at the cell centres on either side of the face; d != c: at
+              // the edges, u_d averaged along c), the Laplacian, and the
+              // right-hand side.
               for (int i = 0; i < count; ++i)
                 {
                   const double uc = ur[i], up = ur[i + sc], um = ur[i - sc];
                   const double fr = 0.5 * (uc + up), fl = 0.5 * (uc + um);
-                  Nr[i]  = ((fr - Uc) * fr - (fl - Uc) * fl) * ih;
-                  out[i] = up - 2 * uc + um;
+                  double       n = ((fr - Uc) * fr - (fl - Uc) * fl) * ih;
+                  for (unsigned int k = 0; k < dim - 1; ++k)
+                    {
+                      const double *udr = ud[k] + od[k];
+                      const double  top =
+                        (0.5 * (udr[i + sdd[k]] + udr[i + sdd[k] - sdc[k]]) -
+                         Ud[k]) *
+                        0.5 * (uc + ur[i + scd[k]]);
+                      const double bot =
+                        (0.5 * (udr[i] + udr[i - sdc[k]]) - Ud[k]) * 0.5 *
+                        (uc + ur[i - scd[k]]);
+                      n += (top - bot) * ih;
+                    }
+                  Nr[i]           = n;
+                  const double nc = b1 * n + b0 * Nor[i];
+                  const double f  = Fr[i] - (pr[i] - pr[i - ps]) * ih;
+                  out[i] = uc + dt * (f - nc) + alpha * ih2 * laplacian(i);
                 }
-              for (unsigned int d = 0; d < dim; ++d)
-                if (d != c)
-                  {
-                    // d != c: fluxes at the edges, transport velocity u_d
-                    // averaged along c.
-                    const Component  &D   = comp[d];
-                    const double     *udr = D.u.data() + D.lat.index(l);
-                    const std::size_t sdd = D.lat.stride[d],
-                                      sdc = D.lat.stride[c];
-                    const std::size_t scd = L.stride[d];
-                    const double      Ud  = U[d];
-                    for (int i = 0; i < count; ++i)
-                      {
-                        const double top =
-                          (0.5 * (udr[i + sdd] + udr[i + sdd - sdc]) - Ud) *
-                          0.5 * (ur[i] + ur[i + scd]);
-                        const double bot =
-                          (0.5 * (udr[i] + udr[i - sdc]) - Ud) * 0.5 *
-                          (ur[i] + ur[i - scd]);
-                        Nr[i] += (top - bot) * ih;
-                        out[i] += ur[i + scd] - 2 * ur[i] + ur[i - scd];
-                      }
-                  }
               // Convective outflow: on an outflow face the convection of the
               // normal component is U_out du/dn, one-sided from the interior
               // (with the mirror closure alone the conservative fluxes give
@@ -1101,17 +1141,14 @@ namespace fdas
                     const int i0 = (c == 0 ? lf - l[0] : 0),
                               i1 = (c == 0 ? i0 + 1 : (l[c] == lf ? count : 0));
                     for (int i = std::max(i0, 0); i < std::min(i1, count); ++i)
-                      Nr[i] = u_out[2 * c + k] * (ur[i] - ur[i + in]) * ih;
+                      {
+                        Nr[i] = u_out[2 * c + k] * (ur[i] - ur[i + in]) * ih;
+                        const double nc = b1 * Nr[i] + b0 * Nor[i];
+                        const double f  = Fr[i] - (pr[i] - pr[i - ps]) * ih;
+                        out[i] =
+                          ur[i] + dt * (f - nc) + alpha * ih2 * laplacian(i);
+                      }
                   }
-              const double *Nor = No + a0;
-              const double *Fr  = F + a0;
-              const double *pr  = p.data() + p0;
-              for (int i = 0; i < count; ++i)
-                {
-                  const double nc = b1 * Nr[i] + b0 * Nor[i];
-                  const double f  = Fr[i] - (pr[i] - pr[i - ps]) * ih;
-                  out[i] = ur[i] + dt * (f - nc) + alpha * ih2 * out[i];
-                }
               if (has_force_function)
                 {
                   std::array<int, dim> li = l;
@@ -1192,15 +1229,16 @@ namespace fdas
           const Stamp ts;
           C.solver.solve(1.0, alpha);
           add_since(ts, timing.viscous_solves);
-          std::size_t q = 0;
-          for_rows<dim>(C.begin,
-                        C.end,
-                        [&](const std::array<int, dim> &l, const int count) {
-                          std::copy(buf + q,
-                                    buf + q + count,
-                                    C.u.data() + C.lat.index(l));
-                          q += count;
-                        });
+          for_rows_threaded<dim>(C.begin,
+                                 C.end,
+                                 n_threads,
+                                 [&](const std::array<int, dim> &l,
+                                     const int                   count,
+                                     const std::size_t           q) {
+                                   std::copy(buf + q,
+                                             buf + q + count,
+                                             C.u.data() + C.lat.index(l));
+                                 });
           fill_ghosts(c);
           std::swap(C.conv, C.conv_old);
           if (C.conv.size() != C.u.size())
@@ -1220,49 +1258,53 @@ namespace fdas
       {
         const std::array<int, dim> lo = cells_begin(), hi = cells_end();
         double                    *buf = poisson.data();
-        std::size_t                q   = 0;
-        for_rows<dim>(lo,
-                      hi,
-                      [&](const std::array<int, dim> &l, const int count) {
-                        double *dr = div.data() + plat.index(l);
-                        double *br = buf + q;
-                        q += count;
-                        for (int i = 0; i < count; ++i)
-                          dr[i] = 0;
-                        for (unsigned int c = 0; c < dim; ++c)
-                          {
-                            const double *ur =
-                              comp[c].u.data() + comp[c].lat.index(l);
-                            const std::size_t sc = comp[c].lat.stride[c];
-                            for (int i = 0; i < count; ++i)
-                              dr[i] += ur[i + sc] - ur[i];
-                          }
-                        for (int i = 0; i < count; ++i)
-                          {
-                            dr[i] *= ih;
-                            br[i] = dr[i] / dt;
-                          }
-                      });
+        for_rows_threaded<dim>(lo,
+                               hi,
+                               n_threads,
+                               [&](const std::array<int, dim> &l,
+                                   const int                   count,
+                                   const std::size_t           q) {
+                                 double *dr = div.data() + plat.index(l);
+                                 double *br = buf + q;
+                                 for (int i = 0; i < count; ++i)
+                                   dr[i] = 0;
+                                 for (unsigned int c = 0; c < dim; ++c)
+                                   {
+                                     const double *ur =
+                                       comp[c].u.data() + comp[c].lat.index(l);
+                                     const std::size_t sc =
+                                       comp[c].lat.stride[c];
+                                     for (int i = 0; i < count; ++i)
+                                       dr[i] += ur[i + sc] - ur[i];
+                                   }
+                                 for (int i = 0; i < count; ++i)
+                                   {
+                                     dr[i] *= ih;
+                                     br[i] = dr[i] / dt;
+                                   }
+                               });
         add_since(tp, timing.projection);
         const Stamp ts;
         poisson.solve(0.0, -1.0);
         add_since(ts, timing.pressure_solve);
         tq = Stamp();
-        q  = 0;
-        for_rows<dim>(lo,
-                      hi,
-                      [&](const std::array<int, dim> &l, const int count) {
-                        const std::size_t p0 = plat.index(l);
-                        const double     *br = buf + q;
-                        q += count;
-                        // Rotational incremental pressure: p^{n+1/2} =
-                        // p^{n-1/2} + phi - (nu/2) div u*.
-                        for (int i = 0; i < count; ++i)
-                          {
-                            phi[p0 + i] = br[i];
-                            p[p0 + i] += br[i] - 0.5 * nu * div[p0 + i];
-                          }
-                      });
+        for_rows_threaded<dim>(lo,
+                               hi,
+                               n_threads,
+                               [&](const std::array<int, dim> &l,
+                                   const int                   count,
+                                   const std::size_t           q) {
+                                 const std::size_t p0 = plat.index(l);
+                                 const double     *br = buf + q;
+                                 // Rotational incremental pressure: p^{n+1/2} =
+                                 // p^{n-1/2} + phi - (nu/2) div u*.
+                                 for (int i = 0; i < count; ++i)
+                                   {
+                                     phi[p0 + i] = br[i];
+                                     p[p0 + i] +=
+                                       br[i] - 0.5 * nu * div[p0 + i];
+                                   }
+                               });
         fill_pressure_ghosts(phi);
         fill_pressure_ghosts(p);
       }
@@ -1271,19 +1313,24 @@ namespace fdas
         {
           Component        &C  = comp[c];
           const std::size_t ps = plat.stride[c];
-          double            m  = 0; // a sum: NaN and Inf survive it
-          for_rows<dim>(C.begin,
-                        C.end,
-                        [&](const std::array<int, dim> &l, const int count) {
-                          double       *ur = C.u.data() + C.lat.index(l);
-                          const double *fr = phi.data() + plat.index(l);
-                          for (int i = 0; i < count; ++i)
-                            {
-                              ur[i] -= dt * (fr[i] - fr[i - ps]) * ih;
-                              m += std::abs(ur[i]);
-                            }
-                        });
-          finite = finite && std::isfinite(m);
+          std::atomic<bool> row_finite(true);
+          for_rows_threaded<dim>(
+            C.begin,
+            C.end,
+            n_threads,
+            [&](const std::array<int, dim> &l, const int count, std::size_t) {
+              double       *ur = C.u.data() + C.lat.index(l);
+              const double *fr = phi.data() + plat.index(l);
+              double        m  = 0; // a sum: NaN and Inf survive it
+              for (int i = 0; i < count; ++i)
+                {
+                  ur[i] -= dt * (fr[i] - fr[i - ps]) * ih;
+                  m += std::abs(ur[i]);
+                }
+              if (!std::isfinite(m))
+                row_finite = false;
+            });
+          finite = finite && row_finite;
           fill_ghosts(c);
         }
 

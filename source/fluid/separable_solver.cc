@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/parallel.h>
 
 #include <fdas/fluid/separable_solver.h>
 
@@ -150,55 +151,27 @@ namespace fdas
                         backward_plan);
         }
       std::memset(buffer, 0, n_total * sizeof(double));
-      if (tridiagonal_axis >= 0)
-        {
-          thomas_c.resize(ops[tridiagonal_axis].n);
-          thomas_d.resize(ops[tridiagonal_axis].n);
-        }
     }
 
 
     namespace
     {
-      // Thomas algorithm for (a - b shift) x - b T x = scale * x along one
-      // line.
-      inline void
-      thomas(double              *x,
-             const std::size_t    s,
-             const AxisOperator  &op,
-             const double         a,
-             const double         b,
-             const double         shift,
-             const double         scale,
-             std::vector<double> &c,
-             std::vector<double> &d)
-      {
-        const unsigned int nt    = op.n;
-        const double       diag0 = a - b * (shift + op.diag[0]);
-        c[0]                     = (nt > 1 ? -b * op.upper[0] / diag0 : 0.0);
-        d[0]                     = x[0] * scale / diag0;
-        for (unsigned int q = 1; q < nt; ++q)
-          {
-            const double lo  = -b * op.lower[q];
-            const double den = a - b * (shift + op.diag[q]) - lo * c[q - 1];
-            c[q]             = (q + 1 < nt ? -b * op.upper[q] / den : 0.0);
-            d[q]             = (x[q * s] * scale - lo * d[q - 1]) / den;
-          }
-        x[(nt - 1) * s] = d[nt - 1];
-        for (int q = int(nt) - 2; q >= 0; --q)
-          x[q * s] = d[q] - c[q] * x[(q + 1) * s];
-      }
-
-      // Lines per call of thomas_lines().
+      // Lines per call of thomas_lines() when the lines are neighbours.
       constexpr unsigned int thomas_block = 64;
 
-      // thomas() for w <= thomas_block neighbouring lines x + i, i < w, each
-      // along stride s with its own shift[i], swept together: the accesses
-      // are contiguous across the lines instead of one cache line per value.
-      // Each line's arithmetic is that of thomas().
+      // Lines along the contiguous axis are swept thomas_block_strided at a
+      // time: their recurrences are independent, so the divisions pipeline
+      // instead of waiting on each other (one line alone is latency-bound).
+      constexpr unsigned int thomas_block_strided = 8;
+
+      // Thomas algorithm for (a - b shift[i]) x - b T x = scale * x along the
+      // w <= thomas_block lines x + i ls, i < w, each along stride s, swept
+      // together: with ls = 1 the accesses are contiguous across the lines
+      // instead of one cache line per value.
       inline void
       thomas_lines(double              *x,
                    const std::size_t    s,
+                   const std::size_t    ls,
                    const unsigned int   w,
                    const AxisOperator  &op,
                    const double         a,
@@ -220,7 +193,7 @@ namespace fdas
           {
             const double diag0 = a - b * (shift[i] + op.diag[0]);
             c[i]               = (nt > 1 ? -b * op.upper[0] / diag0 : 0.0);
-            d[i]               = x[i] * scale / diag0;
+            d[i]               = x[i * ls] * scale / diag0;
           }
         for (unsigned int q = 1; q < nt; ++q)
           {
@@ -232,16 +205,48 @@ namespace fdas
               {
                 const double den = a - b * (shift[i] + op.diag[q]) - lo * cp[i];
                 cq[i]            = (q + 1 < nt ? -b * op.upper[q] / den : 0.0);
-                dq[i]            = (xq[i] * scale - lo * dp[i]) / den;
+                dq[i]            = (xq[i * ls] * scale - lo * dp[i]) / den;
               }
           }
         for (unsigned int i = 0; i < w; ++i)
-          x[(nt - 1) * s + i] = d[(nt - 1) * W + i];
+          x[(nt - 1) * s + i * ls] = d[(nt - 1) * W + i];
         for (int q = int(nt) - 2; q >= 0; --q)
           for (unsigned int i = 0; i < w; ++i)
-            x[q * s + i] = d[q * W + i] - c[q * W + i] * x[(q + 1) * s + i];
+            x[q * s + i * ls] =
+              d[q * W + i] - c[q * W + i] * x[(q + 1) * s + i * ls];
+      }
+
+      // Calls f(k, c, d) for k in [0, n): on up to n_threads threads (deal.II's
+      // task scheduler) when n_threads > 1, c and d being the calling
+      // thread's Thomas scratch vectors.
+      template <typename F>
+      void
+      for_line_blocks(
+        const std::size_t  n,
+        const unsigned int n_threads,
+        dealii::Threads::ThreadLocalStorage<
+          std::pair<std::vector<double>, std::vector<double>>> &scratch,
+        const F                                                &f)
+      {
+        auto run = [&](const std::size_t k0, const std::size_t k1) {
+          auto &s = scratch.get();
+          for (std::size_t k = k0; k < k1; ++k)
+            f(k, s.first, s.second);
+        };
+        if (n_threads <= 1 || n < 2)
+          run(0, n);
+        else
+          dealii::parallel::apply_to_subranges(std::size_t(0), n, run, 1);
       }
     } // namespace
+
+
+    template <int dim>
+    void
+    SeparableSolver<dim>::set_threads(const unsigned int n)
+    {
+      n_threads = std::max(1u, n);
+    }
 
 
     template <int dim>
@@ -359,8 +364,6 @@ namespace fdas
       unsigned int nmax = 1;
       for (unsigned int a = 0; a < dim; ++a)
         nmax = std::max(nmax, ops[a].n);
-      thomas_c.resize(nmax);
-      thomas_d.resize(nmax);
 
       // All-to-all layouts: slabs (rows of the last axis) <-> column chunks.
       counts_a.resize(n_ranks);
@@ -475,23 +478,19 @@ namespace fdas
               // Neighbouring columns are neighbouring lines along the last
               // axis.
               constexpr unsigned int W = thomas_block;
-              double                 shift[W];
-              for (int j0 = 0; j0 < nc; j0 += W)
-                {
-                  const unsigned int w = std::min<int>(W, nc - j0);
+              for_line_blocks(
+                (nc + W - 1) / W,
+                n_threads,
+                thomas_scratch,
+                [&](const std::size_t blk, auto &cv, auto &dv) {
+                  const int          j0 = blk * W;
+                  const unsigned int w  = std::min<int>(W, nc - j0);
+                  double             shift[W];
                   for (unsigned int i = 0; i < w; ++i)
                     shift[i] = column_shift(col_begin[rank] + j0 + i, -1);
-                  thomas_lines(columns + j0,
-                               nc,
-                               w,
-                               olast,
-                               a,
-                               b,
-                               shift,
-                               scale,
-                               thomas_c,
-                               thomas_d);
-                }
+                  thomas_lines(
+                    columns + j0, nc, 1, w, olast, a, b, shift, scale, cv, dv);
+                });
             }
           if (column_backward)
             fftw_execute(column_backward);
@@ -507,30 +506,75 @@ namespace fdas
           for (unsigned int d = 0; d < t; ++d)
             stride *= ops[d].n;
           // Lines along t start at J = i + stride n_t o (i < stride): blocks
-          // of neighbours in i.
+          // of neighbours in i. Along x (stride 1) every line starts at a
+          // multiple of n_t: blocks of consecutive lines.
           const int              rows  = row_size[rank];
           const std::size_t      block = stride * ops[t].n;
           constexpr unsigned int W     = thomas_block;
-          double                 shift[W];
-          for (int k = 0; k < rows; ++k)
-            for (std::size_t J0 = 0; J0 < n_columns; J0 += block)
-              for (std::size_t i0 = 0; i0 < stride; i0 += W)
-                {
-                  const unsigned int w = std::min<std::size_t>(W, stride - i0);
+          if (stride == 1)
+            {
+              const std::size_t per_row = n_columns / block,
+                                n_lines = per_row * rows;
+              constexpr unsigned int Ws = thomas_block_strided;
+              for_line_blocks(
+                (n_lines + Ws - 1) / Ws,
+                n_threads,
+                thomas_scratch,
+                [&](const std::size_t blk, auto &cv, auto &dv) {
+                  const std::size_t  g0 = blk * Ws;
+                  const unsigned int w =
+                    std::min<std::size_t>(Ws, n_lines - g0);
+                  double shift[Ws];
                   for (unsigned int i = 0; i < w; ++i)
-                    shift[i] = column_shift(J0 + i0 + i, t) +
-                               olast.eigenvalues[row_begin[rank] + k];
-                  thomas_lines(buffer + J0 + i0 + n_columns * k,
-                               stride,
+                    shift[i] =
+                      column_shift(((g0 + i) % per_row) * block, t) +
+                      olast.eigenvalues[row_begin[rank] + (g0 + i) / per_row];
+                  thomas_lines(buffer + g0 * block,
+                               1,
+                               block,
                                w,
                                ops[t],
                                a,
                                b,
                                shift,
                                scale,
-                               thomas_c,
-                               thomas_d);
-                }
+                               cv,
+                               dv);
+                });
+            }
+          else
+            {
+              // Blocks (i0, J0, k), i0 fastest.
+              const std::size_t nb_i = (stride + W - 1) / W,
+                                nb_J = n_columns / block;
+              for_line_blocks(nb_i * nb_J * rows,
+                              n_threads,
+                              thomas_scratch,
+                              [&](const std::size_t blk, auto &cv, auto &dv) {
+                                const std::size_t i0 = (blk % nb_i) * W;
+                                const std::size_t J0 =
+                                  ((blk / nb_i) % nb_J) * block;
+                                const int          k = blk / (nb_i * nb_J);
+                                const unsigned int w =
+                                  std::min<std::size_t>(W, stride - i0);
+                                double shift[W];
+                                for (unsigned int i = 0; i < w; ++i)
+                                  shift[i] =
+                                    column_shift(J0 + i0 + i, t) +
+                                    olast.eigenvalues[row_begin[rank] + k];
+                                thomas_lines(buffer + J0 + i0 + n_columns * k,
+                                             stride,
+                                             1,
+                                             w,
+                                             ops[t],
+                                             a,
+                                             b,
+                                             shift,
+                                             scale,
+                                             cv,
+                                             dv);
+                              });
+            }
           transpose_to_columns();
           if (column_backward)
             fftw_execute(column_backward);
@@ -567,21 +611,21 @@ namespace fdas
 
       if (tridiagonal_axis < 0)
         {
-          std::size_t idx = 0;
-          for (unsigned int k = 0; k < n[2]; ++k)
-            {
-              const double lk = (dim == 3 ? lam[2][k] : 0.0);
-              for (unsigned int j = 0; j < n[1]; ++j)
-                {
-                  const double ljk = lk + lam[1][j];
-                  for (unsigned int i = 0; i < n[0]; ++i, ++idx)
-                    {
-                      const double den = a - b * (ljk + lam[0][i]);
-                      buffer[idx] =
-                        (den != 0.0 ? buffer[idx] * scale / den : 0.0);
-                    }
-                }
-            }
+          // Rows along x, one per (j, k).
+          for_line_blocks(std::size_t(n[1]) * n[2],
+                          n_threads,
+                          thomas_scratch,
+                          [&](const std::size_t r, auto &, auto &) {
+                            const unsigned int j = r % n[1], k = r / n[1];
+                            const double       ljk =
+                              (dim == 3 ? lam[2][k] : 0.0) + lam[1][j];
+                            double *x = buffer + r * n[0];
+                            for (unsigned int i = 0; i < n[0]; ++i)
+                              {
+                                const double den = a - b * (ljk + lam[0][i]);
+                                x[i] = (den != 0.0 ? x[i] * scale / den : 0.0);
+                              }
+                          });
         }
       else
         {
@@ -596,47 +640,71 @@ namespace fdas
           m[t]                          = 1;
           if (t == 0)
             {
-              for (unsigned int k = 0; k < m[2]; ++k)
-                for (unsigned int j = 0; j < m[1]; ++j)
-                  thomas(buffer + j * stride[1] + k * stride[2],
-                         1,
-                         op,
-                         a,
-                         b,
-                         lam[1][j] + lam[2][k],
-                         scale,
-                         thomas_c,
-                         thomas_d);
+              // Lines along x start at multiples of n_x: blocks of
+              // consecutive lines.
+              constexpr unsigned int W       = thomas_block_strided;
+              const std::size_t      n_lines = std::size_t(m[1]) * m[2];
+              for_line_blocks((n_lines + W - 1) / W,
+                              n_threads,
+                              thomas_scratch,
+                              [&](const std::size_t blk, auto &cv, auto &dv) {
+                                const std::size_t  g0 = blk * W;
+                                const unsigned int w =
+                                  std::min<std::size_t>(W, n_lines - g0);
+                                double shift[W];
+                                for (unsigned int i = 0; i < w; ++i)
+                                  shift[i] = lam[1][(g0 + i) % m[1]] +
+                                             lam[2][(g0 + i) / m[1]];
+                                thomas_lines(buffer + g0 * stride[1],
+                                             1,
+                                             stride[1],
+                                             w,
+                                             op,
+                                             a,
+                                             b,
+                                             shift,
+                                             scale,
+                                             cv,
+                                             dv);
+                              });
             }
           else
             {
-              // Lines along y or z: blocks of neighbours along x.
-              constexpr unsigned int W = thomas_block;
-              double                 shift[W];
-              for (unsigned int k = 0; k < m[2]; ++k)
-                for (unsigned int j = 0; j < m[1]; ++j)
-                  for (unsigned int i0 = 0; i0 < n[0]; i0 += W)
-                    {
-                      const unsigned int w = std::min(W, n[0] - i0);
-                      const std::array<unsigned int, 3> l{{i0, j, k}};
-                      // Eigenvalue of the axis that is neither x nor t.
-                      double other = 0;
-                      for (unsigned int d = 1; d < dim; ++d)
-                        if (d != t)
-                          other += lam[d][l[d]];
-                      for (unsigned int i = 0; i < w; ++i)
-                        shift[i] = lam[0][i0 + i] + other;
-                      thomas_lines(buffer + i0 + j * stride[1] + k * stride[2],
-                                   stride[t],
-                                   w,
-                                   op,
-                                   a,
-                                   b,
-                                   shift,
-                                   scale,
-                                   thomas_c,
-                                   thomas_d);
-                    }
+              // Lines along y or z: blocks of neighbours along x, (i0, j, k)
+              // with i0 fastest.
+              constexpr unsigned int W    = thomas_block;
+              const std::size_t      nb_i = (n[0] + W - 1) / W;
+              for_line_blocks(nb_i * m[1] * m[2],
+                              n_threads,
+                              thomas_scratch,
+                              [&](const std::size_t blk, auto &cv, auto &dv) {
+                                const unsigned int i0 = (blk % nb_i) * W;
+                                const unsigned int j  = (blk / nb_i) % m[1];
+                                const unsigned int k  = blk / (nb_i * m[1]);
+                                const unsigned int w  = std::min(W, n[0] - i0);
+                                const std::array<unsigned int, 3> l{{i0, j, k}};
+                                // Eigenvalue of the axis that is neither x nor
+                                // t.
+                                double other = 0;
+                                for (unsigned int d = 1; d < dim; ++d)
+                                  if (d != t)
+                                    other += lam[d][l[d]];
+                                double shift[W];
+                                for (unsigned int i = 0; i < w; ++i)
+                                  shift[i] = lam[0][i0 + i] + other;
+                                thomas_lines(buffer + i0 + j * stride[1] +
+                                               k * stride[2],
+                                             stride[t],
+                                             1,
+                                             w,
+                                             op,
+                                             a,
+                                             b,
+                                             shift,
+                                             scale,
+                                             cv,
+                                             dv);
+                              });
             }
         }
 
@@ -679,8 +747,12 @@ namespace fdas
     std::size_t
     SeparableSolver<dim>::memory_consumption() const
     {
-      std::size_t n = (buffer ? n_total : 0) + pack.capacity() +
-                      thomas_c.capacity() + thomas_d.capacity();
+      std::size_t n = (buffer ? n_total : 0) + pack.capacity();
+      // The Thomas scratch, two vectors per thread, at most thomas_block
+      // lines each.
+      if (tridiagonal_axis >= 0)
+        n +=
+          2 * std::size_t(n_threads) * ops[tridiagonal_axis].n * thomas_block;
       if (columns)
         n += std::max<std::size_t>(col_size[rank] * ops[dim - 1].n, 1);
       for (const AxisOperator &op : ops)

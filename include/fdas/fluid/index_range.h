@@ -1,7 +1,11 @@
 #ifndef fdas_fluid_index_range_h
 #define fdas_fluid_index_range_h
 
+#include <deal.II/base/parallel.h>
+
+#include <algorithm>
 #include <array>
+#include <cstddef>
 
 namespace fdas
 {
@@ -52,6 +56,44 @@ namespace fdas
             for (l[1] = lo[1]; l[1] < hi[1]; ++l[1])
               f(l, count);
         }
+    }
+
+    /// Calls f(l, count, q) for every row along x of [lo, hi) as for_rows(),
+    /// q being the row's offset in [lo, hi) stored x fastest. With
+    /// n_threads > 1 the rows go in contiguous chunks to deal.II's task
+    /// scheduler (parallel::apply_to_subranges); f must then write only to
+    /// its own row.
+    template <int dim, typename F>
+    inline void
+    for_rows_threaded(const std::array<int, dim> &lo,
+                      const std::array<int, dim> &hi,
+                      const unsigned int          n_threads,
+                      F                         &&f)
+    {
+      const int count = hi[0] - lo[0];
+      const int n1    = hi[1] - lo[1];
+      const int n2    = (dim == 3 ? hi[dim - 1] - lo[dim - 1] : 1);
+      if (count <= 0 || n1 <= 0 || n2 <= 0)
+        return;
+      const std::size_t n_rows = std::size_t(n1) * n2;
+      auto              run = [&](const std::size_t r0, const std::size_t r1) {
+        std::array<int, dim> l = lo;
+        for (std::size_t r = r0; r < r1; ++r)
+          {
+            l[1] = lo[1] + int(r % n1);
+            if constexpr (dim == 3)
+              l[2] = lo[2] + int(r / n1);
+            f(l, count, r * count);
+          }
+      };
+      if (n_threads <= 1 || n_rows < 2)
+        run(0, n_rows);
+      else
+        dealii::parallel::apply_to_subranges(
+          std::size_t(0),
+          n_rows,
+          run,
+          std::max<unsigned int>(1, n_rows / (8 * n_threads)));
     }
   } // namespace Fluid
 } // namespace fdas

@@ -398,12 +398,12 @@ namespace fdas
 
       MPI_Comm                          mpi_comm;
       Grid<dim>                         the_grid;
-      double                            Re           = 100;
-      double                            dt_max       = 1e-3;
-      double                            cfl_target   = 0;
-      double                            cfl_bound    = 0.6;
-      unsigned int                      fftw_flags   = FFTW_MEASURE;
-      unsigned int                      fftw_threads = 1;
+      double                            Re         = 100;
+      double                            dt_max     = 1e-3;
+      double                            cfl_target = 0;
+      double                            cfl_bound  = 0.6;
+      unsigned int                      fftw_flags = FFTW_MEASURE;
+      unsigned int                      n_threads  = 1;
       std::array<BoundaryType, 2 * dim> face_type;
       std::array<std::unique_ptr<dealii::FunctionParser<dim>>, 2 * dim>
                                                    face_velocity;

@@ -1,10 +1,13 @@
 #ifndef fdas_fluid_separable_solver_h
 #define fdas_fluid_separable_solver_h
 
+#include <deal.II/base/thread_local_storage.h>
+
 #include <array>
 #include <cstddef>
 #include <fftw3.h>
 #include <mpi.h>
+#include <utility>
 #include <vector>
 
 namespace fdas
@@ -114,6 +117,11 @@ namespace fdas
              const unsigned int                   local_begin,
              const unsigned int                   local_size);
 
+      /// Threads for the tridiagonal solves and the scaling of solve() (the
+      /// FFTW plans take theirs from fftw_plan_with_nthreads() at reinit()).
+      void
+      set_threads(const unsigned int n);
+
       /// The right-hand side on entry to solve(), the solution after it.
       double *
       data()
@@ -183,7 +191,11 @@ namespace fdas
       double                       *buffer           = nullptr;
       fftw_plan                     forward_plan     = nullptr;
       fftw_plan                     backward_plan    = nullptr;
-      std::vector<double>           thomas_c, thomas_d;
+      unsigned int                  n_threads        = 1;
+      // Per thread: the Thomas algorithm's two scratch vectors.
+      dealii::Threads::ThreadLocalStorage<
+        std::pair<std::vector<double>, std::vector<double>>>
+        thomas_scratch;
     };
   } // namespace Fluid
 } // namespace fdas
