@@ -1,7 +1,7 @@
 // The geometry and actuation registries hold every plugin under its
 // documented name for dim 2 and 3, and every plugin parses its defaults
-// (except where the defaults cannot work: 'mesh file' needs a file, 'disk'
-// and 'bell' are 3D only and say so).
+// (except where the defaults cannot work: 'mesh file' needs a file, 'disk',
+// 'bell' and 'ephyra' are 3D only and say so).
 #include <fdas/actuation/direction_field.h>
 #include <fdas/actuation/stretch_field.h>
 #include <fdas/solid/geometry/interface.h>
@@ -38,10 +38,10 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   InitLog                          log;
-  check_registry<fdas::Geometry::Interface<2>>("2D geometries",
-                                               "ball|bell|box|disk|mesh file");
-  check_registry<fdas::Geometry::Interface<3>>("3D geometries",
-                                               "ball|bell|box|disk|mesh file");
+  check_registry<fdas::Geometry::Interface<2>>(
+    "2D geometries", "ball|bell|box|disk|ephyra|mesh file");
+  check_registry<fdas::Geometry::Interface<3>>(
+    "3D geometries", "ball|bell|box|disk|ephyra|mesh file");
   check_registry<fdas::Actuation::DirectionField<2>>(
     "2D direction fields", "azimuthal|expression|fixed|radial");
   check_registry<fdas::Actuation::DirectionField<3>>(
@@ -51,8 +51,9 @@ main(int argc, char **argv)
   check_registry<fdas::Actuation::StretchField<3>>(
     "3D stretch fields", "alternating surfaces|expression|none");
 
-  // The default 3D scenes build: the paper's plate, disk and bell, the ball.
-  for (const std::string name : {"box", "disk", "bell", "ball"})
+  // The default 3D scenes build: the paper's plate, disk, bell and ephyra,
+  // the ball.
+  for (const std::string name : {"box", "disk", "bell", "ball", "ephyra"})
     {
       const auto       g = make_plugin<fdas::Geometry::Interface<3>>(name, "");
       Triangulation<3> tria;
