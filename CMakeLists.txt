@@ -42,6 +42,9 @@ if(NOT FFTW_INCLUDE_DIR OR NOT FFTW_LIBRARY OR NOT FFTW_MPI_LIBRARY)
     "*** On Debian 12: scripts/install-dependencies (libfftw3-dev libfftw3-mpi-dev).\n")
 endif()
 
+# zlib compresses the binary VTK output (deal.II links it too).
+find_package(ZLIB REQUIRED)
+
 # Sources are collected by area; a new plugin is one new .cc file, found on the next cmake run.
 file(GLOB_RECURSE FDAS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM FDAS_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
@@ -55,7 +58,7 @@ deal_ii_setup_target(fdas_lib)
 # libfdas directly (a test using plugins only through their registries) would
 # drop the library and with it every self-registering plugin.
 target_link_options(fdas_lib INTERFACE "LINKER:--no-as-needed")
-target_link_libraries(fdas_lib ${FFTW_MPI_LIBRARY} ${FFTW_LIBRARY})
+target_link_libraries(fdas_lib ${FFTW_MPI_LIBRARY} ${FFTW_LIBRARY} ZLIB::ZLIB)
 if(FFTW_THREADS_LIBRARY)
   target_link_libraries(fdas_lib ${FFTW_THREADS_LIBRARY})
 endif()

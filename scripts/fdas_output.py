@@ -32,24 +32,27 @@ def pick(records, spec):
     return min(records, key=lambda r: abs(r[0] - t))
 
 
-# ---- VTK XML files without VTK: fdas's grids (ascii) and deal.II's .vtu ----
+# ---- VTK XML files without VTK: fdas's grids and markers (ascii, or binary
+# zlib-compressed: 'Output format' of `fluid visualization`) and deal.II's .vtu
 
 _DTYPES = {"Float32": "<f4", "Float64": "<f8", "Int32": "<i4", "Int64": "<i8",
            "UInt8": "u1", "UInt32": "<u4", "UInt64": "<u8"}
 
 
-def _array(element, header_type):
-    """The values of one <DataArray> (ascii, or base64 with zlib blocks)."""
+def _array(element, header_type, byte_order="LittleEndian"):
+    """The values of one <DataArray> (ascii, or base64 of a header of
+    HEADER_TYPE numbers followed by zlib blocks, vtkZLibDataCompressor)."""
     import base64
     import zlib
 
     import numpy as np
-    dtype = np.dtype(_DTYPES[element.get("type")])
+    order = ">" if byte_order == "BigEndian" else "<"
+    dtype = np.dtype(_DTYPES[element.get("type")]).newbyteorder(order)
     text = (element.text or "").strip()
     if element.get("format", "ascii") == "ascii":
         return np.array(text.split(), dtype=dtype)
     raw = text.encode()
-    htype = np.dtype(_DTYPES[header_type])
+    htype = np.dtype(_DTYPES[header_type]).newbyteorder(order)
     first = base64.b64decode(raw[:4 * ((3 * htype.itemsize + 2) // 3)])
     nblocks = int(np.frombuffer(first[:htype.itemsize], htype)[0])
     hlen = 4 * (((3 + nblocks) * htype.itemsize + 2) // 3)
@@ -80,15 +83,16 @@ def read_rectilinear(path, field):
     for piece in _pieces(path):
         root = ET.parse(piece).getroot()
         htype = root.get("header_type", "UInt32")
+        order = root.get("byte_order", "LittleEndian")
         p = root.find("RectilinearGrid/Piece")
         ext = [int(v) for v in p.get("Extent").split()]
-        coords = [_array(a, htype) for a in p.find("Coordinates")]
+        coords = [_array(a, htype, order) for a in p.find("Coordinates")]
         arr = [a for a in p.find("CellData") if a.get("Name") == field]
         if not arr:
             raise SystemExit("%s has no cell field '%s'" % (piece, field))
         n = [max(ext[2 * d + 1] - ext[2 * d], 1) for d in range(3)]
         nc = int(arr[0].get("NumberOfComponents", "1"))
-        v = _array(arr[0], htype).reshape(n[2], n[1], n[0], nc)
+        v = _array(arr[0], htype, order).reshape(n[2], n[1], n[0], nc)
         pieces.append((ext, coords, v if nc > 1 else v[..., 0]))
     lo = [min(e[2 * d] for e, _, _ in pieces) for d in range(3)]
     hi = [max(e[2 * d + 1] for e, _, _ in pieces) for d in range(3)]
@@ -115,11 +119,12 @@ def read_unstructured(path):
     for piece in _pieces(path):
         root = ET.parse(piece).getroot()
         htype = root.get("header_type", "UInt32")
+        order = root.get("byte_order", "LittleEndian")
         p = root.find("UnstructuredGrid/Piece")
-        pts = _array(p.find("Points/DataArray"), htype).reshape(-1, 3)
+        pts = _array(p.find("Points/DataArray"), htype, order).reshape(-1, 3)
         arrays = {a.get("Name"): a for a in p.find("Cells")}
-        conn = _array(arrays["connectivity"], htype)
-        ends = _array(arrays["offsets"], htype)
+        conn = _array(arrays["connectivity"], htype, order)
+        ends = _array(arrays["offsets"], htype, order)
         start = 0
         for end in ends:
             cells.append(conn[start:end] + offset)

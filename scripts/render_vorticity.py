@@ -7,7 +7,8 @@ follows the swimmer is drawn in the lab frame) and every solid series
 (solid.pvd or solid_NAME.pvd from `visualization`, the body in its current
 shape), picks the snapshot nearest to each requested time, and draws the
 vorticity (2D: omega_z; 3D: omega_z on the grid's cell layer nearest to
---slice) as a blue-white-red map with the bodies filled grey and outlined.
+--slice, or the plane of a z slice: --series fluid-slice.pvd, the default
+when the run wrote only the slice) as a blue-white-red map with the bodies filled grey and outlined.
 Several times become panels one above the other (the paper's Fig. 4c-d).
 
 Needs only python3-matplotlib and numpy (the files are read by fdas_output.py,
@@ -19,7 +20,8 @@ no VTK and no X server), e.g.
 Options: --times t1,t2,... or last (default), --range W (colour limits -W..W;
 default the 99th percentile of |omega| in the window), --window
 xmin,xmax,ymin,ymax (default: the body's box plus 1 ahead and 4 behind,
-clipped to the grid; 'all' for the whole grid), --slice z (3D).
+clipped to the grid; 'all' for the whole grid), --slice z (3D), --series
+NAME (the fluid series, default fluid.pvd).
 """
 import argparse
 import glob
@@ -39,6 +41,11 @@ from fdas_output import (pick, read_pvd, read_rectilinear,  # noqa: E402
 def read_fluid(path, z_slice):
     """(x edges, y edges, omega_z[ny, nx]) of one .pvtr (or .vtr) snapshot."""
     x, y, z, w = read_rectilinear(path, "vorticity")
+    if w.ndim == 4 and (len(x) == 1 or len(y) == 1):
+        raise SystemExit("%s is a slice normal to x or y; render_vorticity "
+                         "draws x-y planes (the full grid or a z slice)" % path)
+    if w.ndim == 4 and len(z) == 1:  # a z slice: its one plane of cells
+        return x, y, w[0, :, :, 2]
     if w.ndim == 4:  # 3D: the z component on the layer nearest to z_slice
         zc = 0.5 * (z[1:] + z[:-1])
         k = int(np.argmin(abs(zc - (zc.mean() if z_slice is None
@@ -80,12 +87,20 @@ def main():
     parser.add_argument("--range", type=float, default=None)
     parser.add_argument("--window", default=None)
     parser.add_argument("--slice", type=float, default=None)
+    parser.add_argument("--series", default=None,
+                        help="fluid series to draw (default fluid.pvd, or "
+                        "fluid-slice.pvd if the run wrote only that)")
     parser.add_argument("--title", default=None)
     parser.add_argument("--width", type=float, default=9.0,
                         help="figure width in inches")
     args = parser.parse_args()
 
-    fluid = read_pvd(args.directory, "fluid.pvd")
+    series = args.series
+    if series is None:
+        series = ("fluid-slice.pvd" if not os.path.exists(
+            os.path.join(args.directory, "fluid.pvd")) and os.path.exists(
+                os.path.join(args.directory, "fluid-slice.pvd")) else "fluid.pvd")
+    fluid = read_pvd(args.directory, series)
     solids = sorted(os.path.basename(p) for p in
                     glob.glob(os.path.join(args.directory, "solid*.pvd")))
     solid_records = [read_pvd(args.directory, s) for s in solids]

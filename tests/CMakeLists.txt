@@ -32,6 +32,12 @@ add_test(NAME swimming_tools
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/swimming_tools.py
           $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/swimming-tools-work)
 
+# The files of 'fluid visualization' (binary and ascii, slices) read back by
+# scripts/fdas_output.py.
+add_test(NAME fluid_visualization_output
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/fluid_visualization_output.py
+          $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/fluid-visualization-output-work)
+
 # doc/bad_input.md must list the bad-input cases the tests check.
 add_test(NAME bad_input_doc_current
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/bad_input_table.py --check)

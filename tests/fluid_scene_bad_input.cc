@@ -2,8 +2,8 @@
 // stderr that names the parameter, and no output directory. Rigid bodies
 // outside the grid or within the kernel support of a wall, neither fluid nor
 // solid, contradictory time steps, a fixed step above the CFL bound, rigid
-// bodies without the fluid, a missing body mesh file (coupled scenes:
-// coupled_bad_input).
+// bodies without the fluid, a missing body mesh file, a fluid slice that is
+// not a plane of the 3D grid (coupled scenes: coupled_bad_input).
 #include <deal.II/base/mpi.h>
 
 #include <fdas/core/command_line.h>
@@ -178,6 +178,26 @@ main(int argc, char **argv)
       "  set Shape = box\n  set Lower corner = 1.5, 0.8\n"
       "  set Upper corner = 2.5, 1.1\n  set Retraction = 2\n end\nend\n",
     "Rigid bodies/Body 1/Retraction");
+  // fluid visualization: a slice is for 3D grids, and must lie in the grid.
+  const std::string visualization =
+    "subsection Postprocess\n set List of postprocessors = fluid "
+    "visualization\n subsection fluid visualization\n";
+  expect_input_error("slice of a 2D run",
+                     base + visualization +
+                       "  set Slice normal = z\n end\nend\n",
+                     "Postprocess/fluid visualization/Slice normal");
+  expect_input_error("only the slice without a slice",
+                     base + visualization +
+                       "  set Write full grid = false\n end\nend\n",
+                     "Postprocess/fluid visualization/Write full grid");
+  std::string base_3d = base;
+  base_3d.replace(base_3d.find("Dimension    = 2"), 16, "Dimension    = 3");
+  base_3d.replace(base_3d.find("= 4, 2\n"), 6, "= 4, 2, 1");
+  expect_input_error("slice outside the grid",
+                     base_3d + visualization +
+                       "  set Slice normal = z\n  set Slice position = 1.5\n"
+                       " end\nend\n",
+                     "Postprocess/fluid visualization/Slice position");
   std::filesystem::remove("fluid_bad_input_case.prm");
   return n_failed_checks() != 0;
 }
