@@ -116,8 +116,10 @@ def render():
     best = max((r["steps_per_s"] for r in rows.values() if r["n"] == 256), default=None)
     if best is not None:
         L.append("**Target: at least %g coupled steps per second at 4096 x 512: %s** "
-                 "(best measured %.2f steps/s, %.1fx short)." % (
-                     TARGET, "met" if best >= TARGET else "missed", best, TARGET / best))
+                 "(best measured %.2f steps/s, %s)." % (
+                     TARGET, "met" if best >= TARGET else "missed", best,
+                     "%.2fx the target" % (best / TARGET) if best >= TARGET else
+                     "%.1fx short" % (TARGET / best)))
         L.append("")
     disc = os.path.join(ROOT, "benchmarks", "swimming_performance_discussion.md")
     if os.path.exists(disc):

@@ -1,3 +1,5 @@
+#include <deal.II/base/utilities.h>
+
 #include <fdas/postprocess/vtk_xml.h>
 
 #include <algorithm>
@@ -89,33 +91,8 @@ namespace fdas
       std::string
       base64(const unsigned char *data, const std::size_t n)
       {
-        static const char digits[] =
-          "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-        std::string out;
-        out.reserve(4 * ((n + 2) / 3));
-        std::size_t i = 0;
-        for (; i + 3 <= n; i += 3)
-          {
-            const std::uint32_t w = (std::uint32_t(data[i]) << 16) |
-                                    (std::uint32_t(data[i + 1]) << 8) |
-                                    std::uint32_t(data[i + 2]);
-            out += digits[(w >> 18) & 63];
-            out += digits[(w >> 12) & 63];
-            out += digits[(w >> 6) & 63];
-            out += digits[w & 63];
-          }
-        if (i < n)
-          {
-            const bool          two = (i + 2 == n);
-            const std::uint32_t w =
-              (std::uint32_t(data[i]) << 16) |
-              (two ? std::uint32_t(data[i + 1]) << 8 : 0u);
-            out += digits[(w >> 18) & 63];
-            out += digits[(w >> 12) & 63];
-            out += two ? digits[(w >> 6) & 63] : '=';
-            out += '=';
-          }
-        return out;
+        return dealii::Utilities::encode_base64(
+          std::vector<unsigned char>(data, data + n));
       }
 
 
