@@ -4,6 +4,8 @@ set(TEST_LIBRARIES fdas_lib)
 set(TEST_TARGET fdas)
 set(TEST_TIME_LIMIT 600)
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+# The mpirun=3 variants run on this 2-core machine too.
+set(DEAL_II_MPIEXEC_PREFLAGS ${DEAL_II_MPIEXEC_PREFLAGS} --oversubscribe)
 deal_ii_pickup_tests()
 
 # doc/parameters.md must match what the code declares.
@@ -11,17 +13,18 @@ add_test(NAME parameters_doc_current
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/generate_parameter_doc.py
           --check --fdas $<TARGET_FILE:fdas> --output ${CMAKE_SOURCE_DIR}/doc/parameters.md)
 
-# A test and its mpirun=2 variant share one executable, and deal.II's
+# A test and its mpirun=2 and mpirun=3 variants share one executable, and deal.II's
 # run_test.cmake may relink it at the start of either (its interrupt guard):
 # never run the two at the same time ("Text file busy").
 file(GLOB _mpi_outputs RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
-     ${CMAKE_CURRENT_SOURCE_DIR}/*.mpirun=2.output)
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.mpirun=[23].output)
 foreach(_output ${_mpi_outputs})
-  string(REPLACE ".mpirun=2.output" "" _name ${_output})
+  string(REGEX REPLACE "\\.mpirun=([23])\\.output$" "" _name ${_output})
+  string(REGEX REPLACE "^.*\\.mpirun=([23])\\.output$" "\\1" _np ${_output})
   foreach(_build release debug)
-    if(TEST tests/${_name}.${_build} AND TEST tests/${_name}.mpirun=2.${_build})
+    if(TEST tests/${_name}.${_build} AND TEST tests/${_name}.mpirun=${_np}.${_build})
       set_tests_properties(tests/${_name}.${_build}
-                           tests/${_name}.mpirun=2.${_build}
+                           tests/${_name}.mpirun=${_np}.${_build}
                            PROPERTIES RESOURCE_LOCK ${_name})
     endif()
   endforeach()
