@@ -41,6 +41,11 @@ add_test(NAME fluid_visualization_output
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/fluid_visualization_output.py
           $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/fluid-visualization-output-work)
 
+# A used output directory: the earlier run's listed files go, the user's stay.
+add_test(NAME output_directory_policy
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/output_directory_policy.py
+          $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/output-directory-policy-work)
+
 # doc/bad_input.md must list the bad-input cases the tests check.
 add_test(NAME bad_input_doc_current
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/bad_input_table.py --check)

@@ -83,12 +83,15 @@ namespace fdas
     prm.leave_subsection();
 
     prm.enter_subsection("Output");
-    prm.declare_entry("Directory",
-                      "fdas-output",
-                      Patterns::DirectoryName(),
-                      "Where statistics, ParaView files and plots go (created "
-                      "after the input has been checked). Not 'output': the "
-                      "deal.II test driver reserves that name.");
+    prm.declare_entry(
+      "Directory",
+      "fdas-output",
+      Patterns::DirectoryName(),
+      "Where statistics, ParaView files and plots go (created "
+      "after the input has been checked). A run lists the files "
+      "it writes in DIRECTORY/fdas-files.txt and first removes "
+      "those an earlier run listed there, and only those. Not "
+      "'output': the deal.II test driver reserves that name.");
     prm.declare_entry("Verbosity",
                       "normal",
                       Patterns::Selection("quiet|normal"),
@@ -511,7 +514,9 @@ namespace fdas
     pcout << "\n  postprocessors: ";
     for (const auto &n : postprocessor_names)
       pcout << n << (&n == &postprocessor_names.back() ? "" : ", ");
-    pcout << "\n  output directory: " << output_dir << "\n" << std::endl;
+    pcout << "\n  output directory: " << output_dir << " (" << manifest_summary
+          << ")\n"
+          << std::endl;
   }
 
   template <int dim>
@@ -584,6 +589,12 @@ namespace fdas
     problem = Utilities::MPI::broadcast(mpi_communicator, problem, 0);
     if (!problem.empty())
       throw InputError("Output/Directory", problem);
+    // Files an earlier run wrote here go before this one writes any.
+    if (is_root())
+      {
+        manifest         = std::make_unique<OutputManifest>();
+        manifest_summary = manifest->start(output_dir);
+      }
     current_step = 0;
     if (fluid_solver)
       last_step = (end_time <= 1e-9 * std::max(dt, 1e-300));
@@ -715,6 +726,8 @@ namespace fdas
       {
         TimerOutput::Scope t(timer, "postprocess");
         postprocess();
+        if (manifest)
+          manifest->update();
       }
     if (current_step % terminal_interval == 0 || last_step)
       {
@@ -762,6 +775,8 @@ namespace fdas
           }
         result_out << s.str();
       }
+    if (manifest)
+      manifest->update();
     if (!quiet)
       {
         for (const auto &solid : solid_bodies)

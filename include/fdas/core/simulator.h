@@ -6,6 +6,7 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/timer.h>
 
+#include <fdas/core/output_manifest.h>
 #include <fdas/coupling/elastic_body.h>
 #include <fdas/coupling/immersed_body.h>
 #include <fdas/coupling/rigid_body.h>
@@ -180,9 +181,12 @@ namespace fdas
     dealii::ConditionalOStream result_out;
     double                     end_time = 1, dt = 1e-3, step_size = 1e-3;
     std::string                output_dir;
-    unsigned int               statistics_interval = 1, terminal_interval = 1;
-    bool                       quiet = false;
-    dealii::Tensor<1, dim>     gravity;
+    /// The files this run wrote (rank 0), and what its start removed.
+    std::unique_ptr<OutputManifest> manifest;
+    std::string                     manifest_summary;
+    unsigned int           statistics_interval = 1, terminal_interval = 1;
+    bool                   quiet = false;
+    dealii::Tensor<1, dim> gravity;
     std::vector<std::unique_ptr<Solid::SolidBody<dim>>>       solid_bodies;
     std::unique_ptr<Fluid::NavierStokesSolver<dim>>           fluid_solver;
     std::vector<std::unique_ptr<Coupling::ImmersedBody<dim>>> bodies;
