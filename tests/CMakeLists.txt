@@ -32,6 +32,12 @@ add_test(NAME swimming_tools
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/swimming_tools.py
           $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/swimming-tools-work)
 
+# The paper's 3D scenes in fluid (prm/paper/fig10_*, fig12_jellyfish_bell,
+# fig15_*): their setup as written, two coarse steps, the actuation they write.
+add_test(NAME paper_scenes_3d
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/paper_scenes_3d.py
+          $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/paper-scenes-3d-work)
+
 # The files of 'fluid visualization' (binary and ascii, slices) read back by
 # scripts/fdas_output.py.
 add_test(NAME fluid_visualization_output
