@@ -41,6 +41,17 @@ add_test(NAME paper_scenes_3d
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/paper_scenes_3d.py
           $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/paper-scenes-3d-work)
 
+# The coarse jellyfish bell (prm/paper/fig12_jellyfish_bell.prm) swimming one
+# period: <U> pinned, apex first, the COM on the axis; the same on 2 ranks (alone:
+# two ranks sharing the cores with another test wait for each other's slices).
+add_test(NAME swimmer_3d_bell
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/swimmer_3d_bell.py
+          $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/swimmer-3d-bell-work 1)
+add_test(NAME swimmer_3d_bell.mpirun=2
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/swimmer_3d_bell.py
+          $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/swimmer-3d-bell-mpirun2-work 2)
+set_tests_properties(swimmer_3d_bell.mpirun=2 PROPERTIES PROCESSORS 2)
+
 # The files of 'fluid visualization' (binary and ascii, slices) read back by
 # scripts/fdas_output.py.
 add_test(NAME fluid_visualization_output
