@@ -42,15 +42,20 @@ add_test(NAME paper_scenes_3d
           $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/paper-scenes-3d-work)
 
 # The coarse jellyfish bell (prm/paper/fig12_jellyfish_bell.prm) swimming one
-# period: <U> pinned, apex first, the COM on the axis; the same on 2 ranks (alone:
-# two ranks sharing the cores with another test wait for each other's slices).
+# period: <U> pinned, apex first, the COM on the axis; the same on 2 ranks, and
+# there also equal to the 1-rank run (a fixture: ctest runs that first). The
+# 2-rank run goes alone: two ranks sharing the cores with another test wait for
+# each other's time slices.
 add_test(NAME swimmer_3d_bell
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/swimmer_3d_bell.py
           $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/swimmer-3d-bell-work 1)
 add_test(NAME swimmer_3d_bell.mpirun=2
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/swimmer_3d_bell.py
-          $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/swimmer-3d-bell-mpirun2-work 2)
-set_tests_properties(swimmer_3d_bell.mpirun=2 PROPERTIES PROCESSORS 2)
+          $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/swimmer-3d-bell-mpirun2-work 2
+          ${CMAKE_CURRENT_BINARY_DIR}/swimmer-3d-bell-work)
+set_tests_properties(swimmer_3d_bell PROPERTIES FIXTURES_SETUP swimmer_3d_bell_one_rank)
+set_tests_properties(swimmer_3d_bell.mpirun=2 PROPERTIES PROCESSORS 2
+                     FIXTURES_REQUIRED swimmer_3d_bell_one_rank)
 
 # The files of 'fluid visualization' (binary and ascii, slices) read back by
 # scripts/fdas_output.py.

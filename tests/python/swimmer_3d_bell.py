@@ -55,7 +55,13 @@ Asserted, on 1 rank and (argument 2) on 2 ranks alike:
   (doc/fluid.md), so u_x and u_z see different side walls. With periodic side
   faces the x and z probes agree to all 10 written digits (checked by hand
   for 10 steps; not the paper's boundaries, so not run here).
-Usage: swimmer_3d_bell.py FDAS_BINARY WORKDIR [RANKS]
+- 2 ranks against 1 (the mpirun=2 variant, given the 1-rank test's WORKDIR,
+  which ctest runs first as a fixture): every step's time, axial COM position
+  and velocity, strain and kinetic energy and rim and apex displacements
+  equal to 1e-8 of each quantity's largest value (measured: equal to the 10
+  written digits). Independent of the pinned <U>: a parallel defect that
+  moves <U> by less than the pin's 1e-3 fails here.
+Usage: swimmer_3d_bell.py FDAS_BINARY WORKDIR [RANKS [ONE_RANK_WORKDIR]]
 """
 import math
 import os
@@ -71,11 +77,13 @@ from swimming_sweep import override_block  # noqa: E402
 
 FDAS, WORK = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 RANKS = int(sys.argv[3]) if len(sys.argv) > 3 else 1
+ONE_RANK = os.path.abspath(sys.argv[4]) if len(sys.argv) > 4 else None
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 # <U> of period 1 on 1 rank when the test was written.
 U_PINNED, U_TOLERANCE = 0.453185, 1e-3
 T = 0.5
 R1 = 0.5  # the bell radius (Semi-axis R1 = R3)
+RANKS_TOLERANCE = 1e-8  # 2 ranks against 1, of each quantity's largest value
 SYMMETRY = 1e-9  # round-off bound of the mirror symmetries x -> -x, z -> -z
 QUARTER = 1e-3  # bound of the x <-> z asymmetry of the side walls' closure
 failed = []
@@ -188,6 +196,25 @@ check(inward > 0.05 and max(mirror, azimuthal) < SYMMETRY * inward,
 check(quarter < QUARTER * inward,
       "four-fold symmetry: rim probes 90 degrees apart differ by %.2g = %.2g of "
       "the inward motion (bound %g)" % (quarter, quarter / inward, QUARTER))
+
+if ONE_RANK is not None:
+    path = os.path.join(ONE_RANK, "bell-output", "statistics.txt")
+    if not os.path.exists(path):
+        check(False, "2 ranks against 1: no %s (run the test swimmer_3d_bell "
+                     "first; ctest does, as a fixture)" % path)
+    else:
+        one = read_statistics(path)
+        columns = ["time", "com_y", "com_velocity_y", "strain_energy", "kinetic_energy",
+                   "u_x(rim_x+)", "u_y(rim_x+)", "u_z(rim_z+)", "u_y(apex)"]
+        same = len(one["time"]) == len(t)
+        worst = 0
+        for c in columns if same else []:
+            scale = max(abs(v) for v in one[c])
+            worst = max(worst, max(abs(a - b) for a, b in zip(one[c], s[c])) / scale)
+        check(same and worst < RANKS_TOLERANCE,
+              "2 ranks against 1: %d and %d statistics rows; time, axial COM, energies "
+              "and probes differ by %.2g of their largest values at most (bound %g)"
+              % (len(one["time"]), len(t), worst, RANKS_TOLERANCE))
 
 print("swimmer_3d_bell (%d rank(s), fdas %.0f s): %s" % (
     RANKS, wall, "all checks passed" if not failed else
