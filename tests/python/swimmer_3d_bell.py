@@ -20,10 +20,10 @@ lambda_0 1e4, rho_r 1, Re 500, the constant azimuthal contraction alpha 0.8 on
 the outer third of the inner surface in the first half period, the box, the
 boundaries, the frame following the bell along y, CFL 0.4, dt <= 0.005.
 
-Asserted, on 1 rank and (argument 2) on 2 ranks alike:
+Asserted, on 1 rank and (argument RANKS = 2) on 2 ranks alike:
 - pinned: <U> of period 1 against the value this scene gave when the test was
   written (1 rank), to 1e-3 relative. Measured: 2 ranks give the same 6
-  digits (every written statistic equal to its 10 digits), and so does a
+  digits (the statistics within 6.6e-11 of their largest values), and so does a
   Newton tolerance of 1e-8 instead of 1e-10; Re 505 instead of 500 moves <U>
   by +0.03 %, a CFL number of 0.3 instead of 0.4 by +1.1 %, alpha 0.792
   instead of 0.8 by -3.9 %. So the tolerance passes round-off, the rank count
@@ -54,12 +54,12 @@ Asserted, on 1 rank and (argument 2) on 2 ranks alike:
   closure on its first tangential axis and the linear one on the second
   (doc/fluid.md), so u_x and u_z see different side walls. With periodic side
   faces the x and z probes agree to all 10 written digits (checked by hand
-  for 10 steps; not the paper's boundaries, so not run here).
+  for 10 steps; not the paper's boundaries, so not run here);
 - 2 ranks against 1 (the mpirun=2 variant, given the 1-rank test's WORKDIR,
   which ctest runs first as a fixture): every step's time, axial COM position
   and velocity, strain and kinetic energy and rim and apex displacements
-  equal to 1e-8 of each quantity's largest value (measured: equal to the 10
-  written digits). Independent of the pinned <U>: a parallel defect that
+  equal to 1e-8 of each quantity's largest value (measured: 6.6e-11, the
+  10 written digits). Independent of the pinned <U>: a parallel defect that
   moves <U> by less than the pin's 1e-3 fails here.
 Usage: swimmer_3d_bell.py FDAS_BINARY WORKDIR [RANKS [ONE_RANK_WORKDIR]]
 """
