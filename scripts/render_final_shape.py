@@ -8,10 +8,12 @@ snapshots, and renders each with VTK off screen, coloured by a cell field
 reference configuration as a light wireframe outline. Several snapshots become
 panels side by side (e.g. a transient and the final shape).
 
-Needs Debian's python3-vtk9 and python3-matplotlib, and an X server for VTK's
-OpenGL: run it under xvfb-run (package xvfb), e.g.
+Needs VTK's Python module (Debian python3-paraview installs it, as does
+python3-vtk9) and python3-matplotlib, and an X server for VTK's OpenGL: run it
+under xvfb-run (packages xvfb, xauth; scripts/install-dependencies installs all
+of these), with pvpython or /usr/bin/python3, e.g.
 
-  xvfb-run -a /usr/bin/python3 scripts/render_final_shape.py \
+  xvfb-run -a pvpython scripts/render_final_shape.py \
       fig7-horizontal-output --output doc/figures/fig7_square_plate_horizontal.png
 
 Options: --times 0.5,last (snapshot times; `last` = final state, default),
@@ -26,7 +28,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import vtk  # noqa: E402
+try:
+    import vtk  # noqa: E402
+except ImportError:
+    raise SystemExit("render_final_shape.py: no VTK Python module; run it as "
+                     "'xvfb-run -a pvpython scripts/render_final_shape.py ...' "
+                     "(scripts/install-dependencies installs paraview, "
+                     "python3-paraview, xvfb and xauth)")
 from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 from fdas_output import pick, read_pvd  # noqa: E402

@@ -47,6 +47,12 @@ add_test(NAME fluid_visualization_output
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/fluid_visualization_output.py
           $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/fluid-visualization-output-work)
 
+# The ParaView rendering scripts (xvfb-run -a pvpython) on a tiny 3D coupled
+# run: the picture's size and colours and what it drew against the files.
+add_test(NAME render_3d_swimmer
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/render_3d_swimmer.py
+          $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/render-3d-swimmer-work)
+
 # A used output directory: the earlier run's listed files go, the user's stay.
 add_test(NAME output_directory_policy
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/output_directory_policy.py
