@@ -176,13 +176,17 @@ class Panel:
                   "'Postprocess/visualization/Interval = 0' to write the solid "
                   "with every fluid snapshot)" % (self.fluid_t, self.solid_t),
                   flush=True)
-        self.fluid = open_file(fluid_file,
-                               ("lambda_ci", "vorticity_magnitude"))
+        has_slice = os.path.exists(os.path.join(d, "fluid-slice.pvd"))
+        # The full grid only where it is drawn or cut (sections of a large
+        # grid at many times need only the slice files).
+        self.fluid = None
+        if args.layout != "slice" or not has_slice:
+            self.fluid = open_file(fluid_file,
+                                   ("lambda_ci", "vorticity_magnitude"))
         self.solid = open_file(solid_file)
         self.bounds = self.solid.GetDataInformation().GetBounds()
         self.n_solid_cells = self.solid.GetDataInformation().GetNumberOfCells()
-        self.slice = None
-        if os.path.exists(os.path.join(d, "fluid-slice.pvd")):
+        if has_slice:
             self.slice_t, slice_file = pick(read_pvd(d, "fluid-slice.pvd"),
                                             repr(self.fluid_t))
             self.slice = open_file(slice_file, ("vorticity",))
@@ -204,7 +208,8 @@ class Panel:
             self.slice.SliceType = "Plane"
             self.slice.SliceType.Origin = [0, 0, self.position]
             self.slice.SliceType.Normal = [0, 0, 1]
-        self.lambda_max = float(np.max(cell_array(self.fluid, "lambda_ci")))
+        self.lambda_max = (float(np.max(cell_array(self.fluid, "lambda_ci")))
+                           if self.fluid is not None else float("nan"))
         comp = AXES[self.normal]
         self.omega_n = pv.Calculator(Input=self.slice, AttributeType="Cell Data",
                                      ResultArrayName="omega_" + comp,
