@@ -115,7 +115,7 @@ def run_case(fdas, template, params, workdir, index):
         result.update(steps=len(its), newton_mean=sum(its) / max(len(its), 1),
                       newton_max=max(its) if its else 0,
                       max_E=max(s["strain_energy"]), final_E=s["strain_energy"][-1],
-                      max_kinetic=max(s["kinetic_energy"]), min_J=min(s["min_det_F"]),
+                      max_kinetic=max(s.get("kinetic_energy", [0.0])), min_J=min(s["min_det_F"]),
                       t_end=s["time"][-1])
     return result
 

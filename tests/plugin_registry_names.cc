@@ -39,9 +39,9 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   InitLog                          log;
   check_registry<fdas::Geometry::Interface<2>>(
-    "2D geometries", "ball|bell|box|disk|ephyra|mesh file");
+    "2D geometries", "ball|bell|box|disk|ephyra|mesh file|shell");
   check_registry<fdas::Geometry::Interface<3>>(
-    "3D geometries", "ball|bell|box|disk|ephyra|mesh file");
+    "3D geometries", "ball|bell|box|disk|ephyra|mesh file|shell");
   check_registry<fdas::Actuation::DirectionField<2>>(
     "2D direction fields", "azimuthal|expression|fixed|radial");
   check_registry<fdas::Actuation::DirectionField<3>>(

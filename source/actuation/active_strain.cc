@@ -108,8 +108,25 @@ namespace fdas
     {
       if (!is_active())
         return compose(1., dealii::Tensor<1, dim>(), true);
+      return value(X, body_coordinates(X), t);
+    }
+
+    template <int dim>
+    Geometry::BodyCoordinates<dim>
+    ActiveStrain<dim>::body_coordinates(const dealii::Point<dim> &X) const
+    {
       Assert(geometry != nullptr, dealii::ExcNotInitialized());
-      const Geometry::BodyCoordinates<dim> body = geometry->body_coordinates(X);
+      return geometry->body_coordinates(X);
+    }
+
+    template <int dim>
+    ActiveStrainValue<dim>
+    ActiveStrain<dim>::value(const dealii::Point<dim>             &X,
+                             const Geometry::BodyCoordinates<dim> &body,
+                             const double                          t) const
+    {
+      if (!is_active())
+        return compose(1., dealii::Tensor<1, dim>(), true);
       const double lambda = stretch_field->stretch(X, body, t);
       if (lambda == 1.)
         return compose(1., dealii::Tensor<1, dim>(), true);

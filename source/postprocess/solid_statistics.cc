@@ -52,9 +52,22 @@ namespace fdas
           };
           const Solid::Diagnostics d =
             Solid::compute_diagnostics(*solid, stress_statistics);
+          // The paper's measure is not the stored energy: it lacks the
+          // -G ln Je and volumetric terms, so it is first order in the
+          // elastic volume change (doc/method.md, "Energy columns").
           add("strain_energy", d.strain_energy);
+          stats.describe("strain_energy" + suffix,
+                         "the seed paper's measure (G/2) int tr(Fe Fe^T - I) "
+                         "det Fa dX; not the stored energy, can be negative");
           add("elastic_energy", d.elastic_energy);
-          add("kinetic_energy", d.kinetic_energy);
+          stats.describe("elastic_energy" + suffix,
+                         "the stored elastic energy int W(Fe) det Fa dX");
+          // A quasi-static solid has no inertia: its rate of displacement is
+          // no velocity to count energy with.
+          const bool quasi_static = solid->time_integrator().scheme() ==
+                                    Solid::TimeIntegrator::Scheme::quasi_static;
+          if (!quasi_static)
+            add("kinetic_energy", d.kinetic_energy);
           const char *axes[] = {"x", "y", "z"};
           for (unsigned int c = 0; c < dim; ++c)
             add(std::string("com_") + axes[c], d.center_of_mass[c]);

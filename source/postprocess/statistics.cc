@@ -25,6 +25,12 @@ namespace fdas
     }
 
     void
+    Statistics::describe(const std::string &column, const std::string &text)
+    {
+      descriptions[column] = text;
+    }
+
+    void
     Statistics::end_row()
     {
       current.resize(names.size(), std::numeric_limits<double>::quiet_NaN());
@@ -80,7 +86,12 @@ namespace fdas
     {
       std::ofstream out(filename);
       for (std::size_t c = 0; c < names.size(); ++c)
-        out << "# " << c + 1 << ": " << names[c] << '\n';
+        {
+          const auto d = descriptions.find(names[c]);
+          out << "# " << c + 1 << ": " << names[c]
+              << (d != descriptions.end() ? "  (" + d->second + ")" : "")
+              << '\n';
+        }
       for (std::size_t c = 0; c < names.size(); ++c)
         out << (c ? " " : "") << names[c];
       out << '\n' << std::setprecision(10);

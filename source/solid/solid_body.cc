@@ -162,6 +162,8 @@ namespace fdas
           "is taken in one piece.");
         LinearSolver::declare_parameters(prm);
         prm.leave_subsection();
+
+        Loads<dim>::declare_parameters(prm);
       }
       prm.leave_subsection();
     }
@@ -296,6 +298,8 @@ namespace fdas
         linear.parse_parameters(prm);
         max_step_halvings = prm.get_integer("Maximum step halvings");
         prm.leave_subsection();
+
+        loads.parse_parameters(prm, section);
       }
       prm.leave_subsection();
     }
@@ -324,6 +328,11 @@ namespace fdas
       {
         Triangulation<dim> coarse;
         geometry->create_coarse_mesh(coarse);
+        // Material ids come only from the scene: the mesh file's, or the
+        // expression, never from how a generator colorizes.
+        if (!geometry->has_material_ids())
+          for (const auto &cell : coarse.active_cell_iterators())
+            cell->set_material_id(0);
         if (material_id_function)
           for (const auto &cell : coarse.active_cell_iterators())
             {
@@ -349,6 +358,12 @@ namespace fdas
             if (cell->face(f)->at_boundary())
               mesh_ids.insert(cell->face(f)->boundary_id());
         }
+      {
+        std::string available;
+        for (const auto m : mesh_ids)
+          available += (available.empty() ? "" : ", ") + std::to_string(m);
+        loads.check_boundary_ids(mesh_ids, available);
+      }
       for (const auto id : prescribed_ids)
         if (mesh_ids.count(id) == 0)
           throw InputError("Solid/Prescribed boundary ids",
@@ -640,17 +655,42 @@ namespace fdas
                               update_quadrature_points);
       FEValues<dim> fe_center(mapping, fe, center, update_quadrature_points);
       const unsigned int n_q = quadrature.size();
+      // Reference points and their body coordinates, once.
+      if (points_gauss.empty())
+        {
+          points_gauss.resize(fa_gauss.size());
+          points_center.resize(fa_center.size());
+          body_gauss.resize(fa_gauss.size());
+          body_center.resize(fa_center.size());
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            if (cell->is_locally_owned())
+              {
+                fe_values.reinit(cell);
+                fe_center.reinit(cell);
+                const unsigned int index = cell->active_cell_index();
+                for (unsigned int q = 0; q < n_q; ++q)
+                  {
+                    const auto &X = fe_values.quadrature_point(q);
+                    points_gauss[index * n_q + q] = X;
+                    body_gauss[index * n_q + q] =
+                      active_strain.body_coordinates(X);
+                  }
+                points_center[index] = fe_center.quadrature_point(0);
+                body_center[index] =
+                  active_strain.body_coordinates(points_center[index]);
+              }
+        }
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
-            fe_values.reinit(cell);
-            fe_center.reinit(cell);
             const unsigned int index = cell->active_cell_index();
             for (unsigned int q = 0; q < n_q; ++q)
               fa_gauss[index * n_q + q] =
-                active_strain.value(fe_values.quadrature_point(q), t);
+                active_strain.value(points_gauss[index * n_q + q],
+                                    body_gauss[index * n_q + q],
+                                    t);
             fa_center[index] =
-              active_strain.value(fe_center.quadrature_point(0), t);
+              active_strain.value(points_center[index], body_center[index], t);
           }
     }
 
@@ -748,6 +788,13 @@ namespace fdas
                       fa_center[index],
                       MaterialModel::EnergyPart::volumetric,
                       cell->material_id());
+            loads.add_follower_pressure(cell,
+                                        mapping,
+                                        local_u,
+                                        load_time,
+                                        want_tangent,
+                                        cell_matrix,
+                                        cell_residual);
             cell->get_dof_indices(dofs);
             if (want_tangent)
               constraints.distribute_local_to_global(
@@ -805,6 +852,31 @@ namespace fdas
       return result;
     }
 
+
+    template <int dim>
+    double
+    SolidBody<dim>::tangent_error(const VectorType &direction,
+                                  const double      epsilon)
+    {
+      VectorType v(direction);
+      constraints.set_zero(v);
+      VectorType r0(locally_owned, mpi_communicator), rp(r0), rm(r0), Kv(r0);
+      const VectorType u0 = integrator.displacement();
+      evaluate(u0, true, r0);
+      tangent.vmult(Kv, v);
+      VectorType trial(u0);
+      trial.add(epsilon, v);
+      evaluate(trial, false, rp);
+      trial = u0;
+      trial.add(-epsilon, v);
+      evaluate(trial, false, rm);
+      rp -= rm;
+      rp /= 2 * epsilon;
+      constraints.set_zero(rp);
+      constraints.set_zero(Kv);
+      rp -= Kv;
+      return rp.l2_norm() / Kv.l2_norm();
+    }
 
     template <int dim>
     void
@@ -912,6 +984,10 @@ namespace fdas
           terms.load                = 0;
           if (gravity.norm() > 0)
             terms.load.add(rho_r, gravity_load);
+          load_time = t_new - dt;
+          if (loads.has_dead_loads())
+            loads.add_dead_loads(
+              dof_handler, mapping, constraints, load_time, terms.load);
           update_active_strain(t_new - dt);
           VectorType r(locally_owned, mpi_communicator);
           evaluate(integrator.displacement(), false, r);
@@ -931,6 +1007,10 @@ namespace fdas
       terms.load = 0;
       if (gravity.norm() > 0)
         terms.load.add(rho_r, gravity_load);
+      load_time = t_new;
+      if (loads.has_dead_loads())
+        loads.add_dead_loads(
+          dof_handler, mapping, constraints, load_time, terms.load);
       if (step_hook)
         {
           step_hook->add_step_terms(*this, t_new, dt, terms);

@@ -55,6 +55,19 @@ namespace fdas
       ActiveStrainValue<dim>
       value(const dealii::Point<dim> &X, const double t) const;
 
+      /// The same with the body coordinates of @p X given (they do not change
+      /// in time: a solid computes them once per quadrature point, which
+      /// matters for the bell, whose arc length costs trigonometric series).
+      ActiveStrainValue<dim>
+      value(const dealii::Point<dim>             &X,
+            const Geometry::BodyCoordinates<dim> &body,
+            const double                          t) const;
+
+      /// The body coordinates of reference point @p X (of the geometry given
+      /// to initialize()).
+      Geometry::BodyCoordinates<dim>
+      body_coordinates(const dealii::Point<dim> &X) const;
+
       /// Fa for a given stretch and direction (exposed for tests).
       static ActiveStrainValue<dim>
       compose(const double                  stretch,

@@ -22,6 +22,11 @@ namespace fdas
       void
       add_value(const std::string &column, const double value);
 
+      /// Sets the text that the header prints after @p column's name (what
+      /// the quantity is, where the name alone could mislead).
+      void
+      describe(const std::string &column, const std::string &text);
+
       /// Closes the current row.
       void
       end_row();
@@ -61,6 +66,7 @@ namespace fdas
     private:
       std::vector<std::string>           names;
       std::map<std::string, std::size_t> index;
+      std::map<std::string, std::string> descriptions;
       std::vector<std::vector<double>>   rows;
       std::vector<double>                current;
       std::size_t                        rows_written    = 0;

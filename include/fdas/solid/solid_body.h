@@ -17,6 +17,7 @@
 #include <fdas/material_model/interface.h>
 #include <fdas/solid/geometry/interface.h>
 #include <fdas/solid/linear_solver.h>
+#include <fdas/solid/loads.h>
 #include <fdas/solid/newton_solver.h>
 #include <fdas/solid/step_hook.h>
 #include <fdas/solid/time_integrator.h>
@@ -287,6 +288,15 @@ namespace fdas
       is_held(
         const std::array<dealii::types::global_dof_index, dim> &dofs) const;
 
+      /**
+       * A check of the tangent: || K(u) v - (R(u + e v) - R(u - e v)) / (2 e)
+       * || / || K(u) v || at the current displacement u, with the terms of
+       * the last step (loads, inertia, actuation), over the unconstrained
+       * rows; @p v is made compatible with the constraints first.
+       */
+      double
+      tangent_error(const VectorType &direction, const double epsilon);
+
       /// Centre of mass of the current configuration (cheap: one dot product
       /// per component with the lumped mass).
       dealii::Tensor<1, dim>
@@ -427,6 +437,10 @@ namespace fdas
       dealii::Tensor<1, dim> gravity;
       NewtonSolver           newton;
       StepHook<dim>         *step_hook = nullptr;
+      /// Body force, dead tractions, follower pressures ('Solid/Loads'), at
+      /// the time of the step being solved.
+      Loads<dim> loads;
+      double     load_time = 0;
 
       // Discretization.
       dealii::parallel::distributed::Triangulation<dim> triangulation;
@@ -445,6 +459,10 @@ namespace fdas
       StepTerms      terms;
       TimeIntegrator integrator;
       std::vector<Actuation::ActiveStrainValue<dim>> fa_gauss, fa_center;
+      // The Gauss points and cell centres with their body coordinates
+      // (computed at the first actuation update).
+      std::vector<dealii::Point<dim>>             points_gauss, points_center;
+      std::vector<Geometry::BodyCoordinates<dim>> body_gauss, body_center;
       // Actuation at both ends of a step that had to be sub-divided.
       std::vector<Actuation::ActiveStrainValue<dim>> fa_gauss_t0, fa_center_t0,
         fa_gauss_t1, fa_center_t1;

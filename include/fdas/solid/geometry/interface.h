@@ -67,6 +67,15 @@ namespace fdas
       /// One line per boundary id the mesh uses, for the documentation.
       virtual std::string
       boundary_id_description() const = 0;
+
+      /// True if the mesh carries material ids of its own (a mesh file);
+      /// otherwise the solid sets every id to 0 (deal.II's colorizing mesh
+      /// generators number cells by octant), before 'Material id function'.
+      virtual bool
+      has_material_ids() const
+      {
+        return false;
+      }
     };
   } // namespace Geometry
 } // namespace fdas

@@ -39,6 +39,12 @@ namespace fdas
       /// Says that the ids are the physical tags of the file.
       std::string
       boundary_id_description() const override;
+      /// The file's material ids are the scene's.
+      bool
+      has_material_ids() const override
+      {
+        return true;
+      }
 
       /// Sets the parameter path that errors name (default "Solid/Geometry/
       /// mesh file"), for other users of this subsection (rigid bodies).
