@@ -388,11 +388,12 @@ namespace
     }
   };
 
-  /// The library's plugin through the virtual interface.
+  /// The library's AD path (ADMaterial::evaluate_automatic; the plugin's
+  /// evaluate() is now the closed form).
   template <int dim>
   struct Plugin
   {
-    const fdas::MaterialModel::Interface<dim> *material;
+    const fdas::MaterialModel::NeoHookean<dim> *material;
     void
     evaluate(const Tensor<2, dim> &F,
              const Tensor<2, dim> &Fa_inverse,
@@ -401,7 +402,8 @@ namespace
              const bool            want_tangent,
              Response<dim>        &r) const
     {
-      material->evaluate(F, Fa_inverse, det_Fa, 0, part, want_tangent, r);
+      material->evaluate_automatic(
+        F, Fa_inverse, det_Fa, 0, part, want_tangent, r);
     }
   };
 

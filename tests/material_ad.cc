@@ -8,6 +8,7 @@
 
 #include <fdas/actuation/active_strain.h>
 #include <fdas/material_model/interface.h>
+#include <fdas/material_model/neo_hookean.h>
 
 #include <random>
 
@@ -165,6 +166,62 @@ check_neo_hookean_closed_form()
         std::to_string(err));
 }
 
+template <int dim>
+void
+check_neo_hookean_closed_form_against_ad()
+{
+  // NeoHookean::evaluate() is written out by hand; ADMaterial's
+  // evaluate_automatic() differentiates the same energy. Both parts, with and
+  // without tangent, det(Fa) != 1 and a rotated contraction direction.
+  auto base =
+    make<dim>("neo-Hookean",
+              "set Shear modulus = 3.5\nset Volumetric penalty = 170");
+  const auto  &m = dynamic_cast<const MaterialModel::NeoHookean<dim> &>(*base);
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> dist(-0.25, 0.25);
+  double max_energy = 0, max_stress = 0, max_tangent = 0;
+  for (unsigned int trial = 0; trial < 10; ++trial)
+    {
+      Tensor<2, dim> F = unit_symmetric_tensor<dim>();
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = 0; j < dim; ++j)
+          F[i][j] += dist(gen);
+      Tensor<1, dim> a;
+      for (unsigned int i = 0; i < dim; ++i)
+        a[i] = 1 + dist(gen);
+      a /= a.norm();
+      auto fa = Actuation::ActiveStrain<dim>::compose(0.75 + dist(gen),
+                                                      a,
+                                                      trial % 2 == 0);
+      // A volumetric active strain as well: det(Fa) != 1.
+      fa.Fa *= 1.1;
+      fa.Fa_inverse = invert(fa.Fa);
+      fa.det_Fa     = determinant(fa.Fa);
+      for (const auto part : {MaterialModel::EnergyPart::distortional,
+                              MaterialModel::EnergyPart::volumetric})
+        for (const bool tangent : {false, true})
+          {
+            MaterialModel::Response<dim> hand, ad;
+            m.evaluate(F, fa.Fa_inverse, fa.det_Fa, 0, part, tangent, hand);
+            m.evaluate_automatic(
+              F, fa.Fa_inverse, fa.det_Fa, 0, part, tangent, ad);
+            max_energy = std::max(max_energy,
+                                  std::abs(hand.energy - ad.energy) /
+                                    std::max(1e-300, std::abs(ad.energy)));
+            max_stress =
+              std::max(max_stress, (hand.P - ad.P).norm() / ad.P.norm());
+            if (tangent)
+              max_tangent =
+                std::max(max_tangent, (hand.A - ad.A).norm() / ad.A.norm());
+          }
+    }
+  check(max_energy < 1e-12 && max_stress < 1e-12 && max_tangent < 1e-12,
+        "neo-Hookean " + std::to_string(dim) +
+          "D: closed-form energy, stress and tangent = AD (rel 1e-12)",
+        std::to_string(max_energy) + " " + std::to_string(max_stress) + " " +
+          std::to_string(max_tangent));
+}
+
 void
 check_simple_shear()
 {
@@ -221,6 +278,8 @@ main(int argc, char **argv)
     }
   check_neo_hookean_closed_form<2>();
   check_neo_hookean_closed_form<3>();
+  check_neo_hookean_closed_form_against_ad<2>();
+  check_neo_hookean_closed_form_against_ad<3>();
   check_simple_shear();
   return n_failed_checks() != 0;
 }

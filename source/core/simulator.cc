@@ -799,6 +799,11 @@ namespace fdas
                     dynamic_cast<const Coupling::ElasticBody<dim> *>(b.get()))
                 if (&e->solid() == solid.get())
                   pcout << "; coupling terms " << e->step_terms_time() << " s";
+            pcout << "; tangent assembly " << solid->tangent_assembly_time
+                  << " s";
+            if (ls.n_cholesky + ls.n_lu > 0)
+              pcout << "; factorizations " << ls.n_cholesky << " Cholesky, "
+                    << ls.n_lu << " LU";
             pcout << "\n";
           }
         if (fluid_solver)

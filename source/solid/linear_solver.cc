@@ -23,7 +23,9 @@ namespace fdas
         "Linear solver",
         "direct",
         Patterns::Selection("direct|cg-amg|gmres-amg|cg-jacobi|gmres-ilu"),
-        "direct: UMFPACK on one rank, Trilinos Amesos (MUMPS) on several; "
+        "direct: on one rank sparse Cholesky (CHOLMOD; ordering and "
+        "symbolic analysis once per run), UMFPACK LU for a tangent that is "
+        "not positive definite; Trilinos Amesos (MUMPS) on several ranks; "
         "cg-amg / gmres-amg: conjugate gradients / GMRES with Trilinos ML "
         "algebraic multigrid (cg needs a positive definite tangent); "
         "cg-jacobi: CG with the diagonal, enough where the rho_r/dt^2 mass "
@@ -85,8 +87,18 @@ namespace fdas
       const TrilinosWrappers::SparseMatrix &A = *matrix;
       if (the_method == "direct" && serial)
         {
-          serial_matrix.copy_from(A);
-          umfpack.factorize(serial_matrix);
+          factor_is_cholesky = use_cholesky && cholesky.factorize(A);
+          if (factor_is_cholesky)
+            ++n_cholesky;
+          else
+            {
+              // Not positive definite (a buckling or strongly compressed
+              // body): LU, for this tangent and all later ones.
+              use_cholesky = false;
+              serial_matrix.copy_from(A);
+              umfpack.factorize(serial_matrix);
+              ++n_lu;
+            }
         }
       else if (the_method == "direct")
         {
@@ -136,7 +148,9 @@ namespace fdas
       if (!prepared)
         prepare();
       Timer timer;
-      if (the_method == "direct" && serial)
+      if (the_method == "direct" && serial && factor_is_cholesky)
+        cholesky.solve(x, b);
+      else if (the_method == "direct" && serial)
         {
           // One rank owns every entry, in order: copy the storage (indexing
           // by global number looks each entry up in the Epetra map).

@@ -802,6 +802,8 @@ namespace fdas
       if (want_tangent)
         linear.set_matrix(tangent);
       assembly_time += timer.wall_time();
+      if (want_tangent)
+        tangent_assembly_time += timer.wall_time();
       return result;
     }
 

@@ -57,6 +57,21 @@ namespace fdas
                const bool                       want_tangent,
                Response<dim>                   &response) const override
       {
+        evaluate_automatic(
+          F, Fa_inverse, det_Fa, id, part, want_tangent, response);
+      }
+
+      /// evaluate() by automatic differentiation of the energy: what a
+      /// model with a closed-form evaluate() is checked against.
+      void
+      evaluate_automatic(const dealii::Tensor<2, dim>    &F,
+                         const dealii::Tensor<2, dim>    &Fa_inverse,
+                         const double                     det_Fa,
+                         const dealii::types::material_id id,
+                         const EnergyPart                 part,
+                         const bool                       want_tangent,
+                         Response<dim>                   &response) const
+      {
         if (want_tangent)
           evaluate_ad<AD2>(F, Fa_inverse, det_Fa, id, part, response);
         else

@@ -51,6 +51,26 @@ namespace fdas
         return 0.5 * penalty(id) * ln_Je * ln_Je;
       }
 
+      /**
+       * Energy, stress and tangent in closed form (2.3-3x cheaper than the
+       * AD tangent in 3D, doc/assembly_cost.md; tests/material_ad checks it
+       * against evaluate_automatic()). With Fe = F Fa^-1, Je = det F /
+       * det Fa, Ca^-1 = Fa^-1 Fa^-T and Fe^-T Fa^-T = F^-T:
+       *   distortional: P = det(Fa) G (F Ca^-1 - F^-T),
+       *     A_iJkL = det(Fa) G (d_ik Ca^-1_JL + F^-1_Jk F^-1_Li);
+       *   volumetric: P = det(Fa) lambda_0 ln(Je) F^-T,
+       *     A_iJkL = det(Fa) lambda_0 (F^-1_Ji F^-1_Lk
+       *                                - ln(Je) F^-1_Jk F^-1_Li).
+       */
+      void
+      evaluate(const dealii::Tensor<2, dim>    &F,
+               const dealii::Tensor<2, dim>    &Fa_inverse,
+               const double                     det_Fa,
+               const dealii::types::material_id id,
+               const EnergyPart                 part,
+               const bool                       want_tangent,
+               Response<dim>                   &response) const override;
+
       double
       shear_modulus(const dealii::types::material_id id) const override
       {

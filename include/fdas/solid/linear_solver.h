@@ -13,6 +13,8 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <fdas/solid/sparse_cholesky.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,9 +28,11 @@ namespace fdas
      * new tangent (factorizes it or builds the preconditioner), solve() may
      * then be called for several right-hand sides (modified Newton reuses
      * one tangent over iterations or steps).
-     *   direct: UMFPACK on a serial copy on one rank (several times faster
-     *     than Amesos for these FE matrices), Trilinos Amesos MUMPS on
-     *     several;
+     *   direct: on one rank a sparse Cholesky factorization (CHOLMOD,
+     *     SparseCholesky: ordering and symbolic analysis once, about half the
+     *     flops of LU and a several times faster back-substitution), UMFPACK
+     *     LU on a serial copy for a tangent that is not positive definite;
+     *     Trilinos Amesos MUMPS on several ranks;
      *   cg-amg, gmres-amg: Trilinos CG / GMRES with ML algebraic multigrid
      *     (the rigid-body translations as near-null space);
      *   cg-jacobi: CG with the diagonal (enough where the rho_r/dt^2 mass term
@@ -85,6 +89,8 @@ namespace fdas
       double setup_time = 0, solve_time = 0;
       /// Number of set_matrix() and solve() calls, and of Krylov iterations.
       unsigned int n_setups = 0, n_solves = 0, n_iterations = 0;
+      /// 'direct' on one rank: factorizations by Cholesky and by LU.
+      unsigned int n_cholesky = 0, n_lu = 0;
 
     private:
       /// Factorizes the matrix or builds the preconditioner.
@@ -100,6 +106,10 @@ namespace fdas
       dealii::SparsityPattern                       serial_pattern;
       dealii::SparseMatrix<double>                  serial_matrix;
       dealii::SparseDirectUMFPACK                   umfpack;
+      SparseCholesky                                cholesky;
+      // The last factorization was Cholesky's; false after a tangent that
+      // was not positive definite, and from then on (LU for all later ones).
+      bool                  use_cholesky = true, factor_is_cholesky = false;
       dealii::SolverControl direct_control{1, 0, false, false};
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> amesos;
       std::unique_ptr<dealii::TrilinosWrappers::PreconditionBase>

@@ -362,8 +362,9 @@ namespace fdas
         return linear;
       }
 
-      /// Sum of assembly wall time.
-      double assembly_time = 0;
+      /// Sum of assembly wall time, and of the part spent on assemblies with
+      /// a tangent.
+      double assembly_time = 0, tangent_assembly_time = 0;
 
     private:
       // NonlinearProblem: R(u) and its tangent for the current StepTerms.

@@ -1,0 +1,163 @@
+// The solid's 'direct' linear solver on one rank: the sparse Cholesky factor
+// (CHOLMOD) of a 3D elasticity + mass matrix solves it to round-off, also
+// after new values on the same pattern (the analysis of the first matrix is
+// reused); an indefinite matrix is refused by the Cholesky factorization and
+// 'direct' then falls back to UMFPACK LU and still solves it.
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <fdas/solid/linear_solver.h>
+#include <fdas/solid/sparse_cholesky.h>
+
+#include "tests.h"
+
+using namespace dealii;
+using namespace fdas;
+
+// K + c M of a box of 4 x 2 x 3 cells, clamped at x = 0 (shift: subtracted
+// from the diagonal, which makes the matrix indefinite for a large value).
+void
+assemble(const DoFHandler<3>             &dh,
+         const AffineConstraints<double> &constraints,
+         const double                     c,
+         const double                     shift,
+         TrilinosWrappers::SparseMatrix  &A)
+{
+  const FiniteElement<3> &fe = dh.get_fe();
+  const QGauss<3>         q(2);
+  FEValues<3> fev(fe, q, update_values | update_gradients | update_JxW_values);
+  const unsigned int                   n = fe.n_dofs_per_cell();
+  FullMatrix<double>                   cell(n, n);
+  std::vector<types::global_dof_index> dofs(n);
+  const double                         mu = 1000, lambda = 1e4;
+  A = 0;
+  for (const auto &c_it : dh.active_cell_iterators())
+    {
+      fev.reinit(c_it);
+      cell = 0;
+      for (unsigned int k = 0; k < q.size(); ++k)
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < n; ++j)
+            {
+              const unsigned int ci = fe.system_to_component_index(i).first;
+              const unsigned int cj = fe.system_to_component_index(j).first;
+              const auto         gi = fev.shape_grad(i, k);
+              const auto         gj = fev.shape_grad(j, k);
+              double v = lambda * gi[ci] * gj[cj] + mu * gi[cj] * gj[ci];
+              if (ci == cj)
+                v += mu * (gi * gj) + (c - shift) * fev.shape_value(i, k) *
+                                        fev.shape_value(j, k);
+              cell(i, j) += v * fev.JxW(k);
+            }
+      c_it->get_dof_indices(dofs);
+      constraints.distribute_local_to_global(cell, dofs, A);
+    }
+  A.compress(VectorOperation::add);
+}
+
+double
+relative_residual(const TrilinosWrappers::SparseMatrix &A,
+                  const TrilinosWrappers::MPI::Vector  &x,
+                  const TrilinosWrappers::MPI::Vector  &b)
+{
+  TrilinosWrappers::MPI::Vector r(b);
+  A.vmult(r, x);
+  r -= b;
+  return r.l2_norm() / b.l2_norm();
+}
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  InitLog                          log;
+
+  Triangulation<3> tria;
+  GridGenerator::subdivided_hyper_rectangle(tria,
+                                            {4u, 2u, 3u},
+                                            Point<3>(0, 0, 0),
+                                            Point<3>(1, 0.5, 0.75));
+  FESystem<3>   fe(FE_Q<3>(1), 3);
+  DoFHandler<3> dh(tria);
+  dh.distribute_dofs(fe);
+  AffineConstraints<double> constraints;
+  for (const auto &cell : tria.active_cell_iterators())
+    for (const auto f : cell->face_indices())
+      if (cell->face(f)->at_boundary() && cell->face(f)->center()[0] < 1e-12)
+        cell->face(f)->set_boundary_id(1);
+  VectorTools::interpolate_boundary_values(dh,
+                                           1,
+                                           Functions::ZeroFunction<3>(3),
+                                           constraints);
+  constraints.close();
+  DynamicSparsityPattern dsp(dh.n_dofs());
+  DoFTools::make_sparsity_pattern(dh, dsp, constraints, false);
+  const IndexSet                 all = complete_index_set(dh.n_dofs());
+  TrilinosWrappers::SparseMatrix A;
+  A.reinit(all, all, dsp, MPI_COMM_WORLD);
+
+  TrilinosWrappers::MPI::Vector b(all, MPI_COMM_WORLD), x(b);
+  for (unsigned int i = 0; i < b.size(); ++i)
+    b[i] = constraints.is_constrained(i) ? 0. : std::sin(0.37 * i) + 0.1;
+  deallog << "dofs " << dh.n_dofs() << std::endl;
+
+  // Two matrices of one pattern: the second factorization reuses the first
+  // analysis and must still solve its own matrix.
+  Solid::SparseCholesky cholesky;
+  for (const double c : {4e4, 1e3})
+    {
+      assemble(dh, constraints, c, 0, A);
+      const bool ok = cholesky.factorize(A);
+      x             = 0;
+      if (ok)
+        cholesky.solve(x, b);
+      const double res = relative_residual(A, x, b);
+      check(ok && res < 1e-12,
+            "Cholesky of K + " + std::to_string(int(c)) +
+              " M solves it (relative residual < 1e-12)",
+            std::to_string(res));
+    }
+  check(cholesky.factor_nonzeros() > A.n_nonzero_elements() / 2,
+        "the factor holds at least the lower triangle");
+
+  // Indefinite: a negative mass term far beyond the smallest stiffness
+  // eigenvalue.
+  assemble(dh, constraints, 0, 1e8, A);
+  check(!cholesky.factorize(A), "Cholesky refuses an indefinite matrix");
+
+  // LinearSolver 'direct': Cholesky for the definite matrix, LU after the
+  // indefinite one, both solved.
+  Solid::LinearSolver solver;
+  solver.set_method("direct");
+  std::vector<std::vector<bool>> modes;
+  solver.initialize(dsp, modes, MPI_COMM_WORLD);
+  TrilinosWrappers::SparseMatrix B;
+  B.reinit(all, all, dsp, MPI_COMM_WORLD);
+  for (const double shift : {0., 1e8})
+    {
+      assemble(dh, constraints, 4e4, shift, B);
+      solver.set_matrix(B);
+      x = 0;
+      solver.solve(x, b);
+      const double res = relative_residual(B, x, b);
+      check(res < 1e-10,
+            std::string("'direct' solves the ") +
+              (shift > 0 ? "indefinite" : "definite") + " matrix",
+            std::to_string(res));
+    }
+  deallog << "factorizations: " << solver.n_cholesky << " Cholesky, "
+          << solver.n_lu << " LU" << std::endl;
+  check(solver.n_cholesky == 1 && solver.n_lu == 1,
+        "'direct' used Cholesky, then fell back to LU");
+  return n_failed_checks() != 0;
+}
