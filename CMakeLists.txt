@@ -67,6 +67,10 @@ add_executable(fdas ${CMAKE_SOURCE_DIR}/source/main.cc)
 deal_ii_setup_target(fdas)
 target_link_libraries(fdas fdas_lib)
 target_compile_definitions(fdas_lib PUBLIC FDAS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# deal.II 9.4's headers include <boost/bind.hpp>, which prints a deprecation
+# message about its global placeholders (_1, _2, ...) in every build; deal.II
+# relies on them, so keep them and silence the message (also in the tests).
+target_compile_definitions(fdas_lib PUBLIC BOOST_BIND_GLOBAL_PLACEHOLDERS)
 
 enable_testing()
 add_subdirectory(tests)
