@@ -1,9 +1,9 @@
 // User mistakes in fluid scenes stop before any work: exit code 1, one line on
 // stderr that names the parameter, and no output directory. Rigid bodies
 // outside the grid or within the kernel support of a wall, neither fluid nor
-// solid, contradictory time steps, a fixed step above the CFL bound, rigid
-// bodies without the fluid, a missing body mesh file, a fluid slice that is
-// not a plane of the 3D grid (coupled scenes: coupled_bad_input).
+// solid, a time step in subsection Fluid, a fixed step above the CFL bound,
+// rigid bodies without the fluid, a missing body mesh file, a fluid slice that
+// is not a plane of the 3D grid (coupled scenes: coupled_bad_input).
 #include <deal.II/base/mpi.h>
 
 #include <fdas/core/command_line.h>
@@ -100,9 +100,10 @@ main(int argc, char **argv)
   expect_input_error("neither fluid nor solid",
                      base + "set Enable fluid = false\n",
                      "Enable fluid");
-  expect_input_error("contradictory time steps",
+  // The scene's one time step is the top-level one; subsection Fluid has none.
+  expect_input_error("time step in subsection Fluid",
                      base + "subsection Fluid\n set Time step = 0.01\nend\n",
-                     "Fluid/Time step");
+                     "No entry with name <Time step>");
   expect_input_error("rigid bodies without the fluid",
                      base +
                        "set Enable fluid = false\nset Enable solid = true\n" +

@@ -44,8 +44,8 @@ namespace fdas
       Patterns::Double(0),
       "Time step dt > 0: the fixed step, or with 'Fluid/CFL number' > 0 the "
       "largest step (the fluid then chooses dt = min(Time step, CFL number * h / "
-      "sum max|u|)). This is the only time step of a scene: 'Fluid/Time step' "
-      "is set from it and must be left at its default or equal to it.");
+      "sum max|u|)). This is the only time step of a scene (subsection Fluid "
+      "has none).");
     prm.declare_entry("Enable solid",
                       "true",
                       Patterns::Bool(),
@@ -119,7 +119,7 @@ namespace fdas
         prm.leave_subsection();
       }
 
-    Fluid::NavierStokesSolver<dim>::declare_parameters(prm);
+    Fluid::NavierStokesSolver<dim>::declare_parameters(prm, false);
     prm.enter_subsection("Fluid");
     prm.declare_entry(
       "Initial velocity",
@@ -293,27 +293,14 @@ namespace fdas
 
     if (want_fluid)
       {
-        // One time step for the scene: the top-level 'Time step'.
         prm.enter_subsection("Fluid");
-        const double fluid_dt = prm.get_double("Time step");
-        if (fluid_dt != 1e-3 && std::abs(fluid_dt - dt) > 1e-12 * dt)
-          throw InputError(
-            "Fluid/Time step",
-            "= " + prm.get("Time step") +
-              " contradicts the top-level 'Time step' = " + short_string(dt) +
-              "; the scene's time step is the top-level one (the largest step with "
-              "'Fluid/CFL number' > 0): remove 'Fluid/Time step' or make them equal");
-        {
-          std::ostringstream s;
-          s << std::setprecision(17) << dt;
-          prm.set("Time step", s.str());
-        }
         initial_velocity = prm.get("Initial velocity");
         initial_pressure = prm.get("Initial pressure");
         prm.leave_subsection();
 
+        // One time step for the scene: the top-level 'Time step'.
         fluid_solver = std::make_unique<Fluid::NavierStokesSolver<dim>>(comm);
-        fluid_solver->parse_parameters(prm);
+        fluid_solver->parse_parameters(prm, dt);
 
         const std::string vars = (dim == 2 ? "x,y" : "x,y,z");
         fluid_solver->set_initial_velocity(*parse_function<dim>(

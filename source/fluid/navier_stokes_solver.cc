@@ -98,7 +98,8 @@ namespace fdas
 
     template <int dim>
     void
-    NavierStokesSolver<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    NavierStokesSolver<dim>::declare_parameters(dealii::ParameterHandler &prm,
+                                                const bool with_time_step)
     {
       using namespace dealii;
       prm.enter_subsection("Fluid");
@@ -108,11 +109,12 @@ namespace fdas
           "100",
           Patterns::Double(0, Patterns::Double::max_double_value),
           "Re = U_c L_c / nu; the nondimensional viscosity is 1/Re.");
-        prm.declare_entry(
-          "Time step",
-          "0.001",
-          Patterns::Double(0, Patterns::Double::max_double_value),
-          "Step size; with 'CFL number' > 0 the largest step allowed.");
+        if (with_time_step)
+          prm.declare_entry(
+            "Time step",
+            "0.001",
+            Patterns::Double(0, Patterns::Double::max_double_value),
+            "Step size; with 'CFL number' > 0 the largest step allowed.");
         prm.declare_entry(
           "CFL number",
           "0",
@@ -185,7 +187,9 @@ namespace fdas
 
     template <int dim>
     void
-    NavierStokesSolver<dim>::parse_parameters(dealii::ParameterHandler &prm)
+    NavierStokesSolver<dim>::parse_parameters(
+      dealii::ParameterHandler   &prm,
+      const std::optional<double> time_step)
     {
       auto make_function = [&](const std::string &expr,
                                const std::string &path) {
@@ -201,7 +205,7 @@ namespace fdas
 
       prm.enter_subsection("Fluid");
       Re         = prm.get_double("Reynolds number");
-      dt_max     = prm.get_double("Time step");
+      dt_max     = time_step ? *time_step : prm.get_double("Time step");
       cfl_target = prm.get_double("CFL number");
       cfl_bound  = prm.get_double("Maximum CFL");
       fftw_flags =

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,14 +60,19 @@ namespace fdas
       /// @p comm: the ranks sharing the grid (slabs along the last axis).
       explicit NavierStokesSolver(const MPI_Comm comm = MPI_COMM_WORLD);
 
-      /// Declares the subsection "Fluid" (grid, boundaries, time stepping).
+      /// Declares the subsection "Fluid" (grid, boundaries, time stepping);
+      /// without @p with_time_step it has no 'Time step' (a scene's step is
+      /// the simulator's top-level one).
       static void
-      declare_parameters(dealii::ParameterHandler &prm);
+      declare_parameters(dealii::ParameterHandler &prm,
+                         const bool                with_time_step = true);
 
       /// Reads subsection "Fluid", checks it (InputError) and sets up grid,
-      /// fields, plans.
+      /// fields, plans. @p time_step replaces the subsection's 'Time step'
+      /// (pass it when that entry was not declared).
       void
-      parse_parameters(dealii::ParameterHandler &prm);
+      parse_parameters(dealii::ParameterHandler   &prm,
+                       const std::optional<double> time_step = {});
 
       /// Samples @p u0 (dim components, lab coordinates, at time()) on the
       /// faces.
