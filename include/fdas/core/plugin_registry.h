@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace fdas
@@ -29,14 +30,23 @@ namespace fdas
     /// Creates a default-constructed plugin; parse_parameters() is called next.
     using Factory = std::function<std::unique_ptr<Base>()>;
 
-    /// Registers a plugin; called at static initialization by the macros below.
+    /// Registers a plugin; called at static initialization by the macros
+    /// below. A name that is already registered is an error (std::logic_error
+    /// naming both plugins): the second plugin would silently replace the
+    /// first.
     static bool
     register_plugin(const std::string     &name,
                     const std::string     &description,
                     const DeclareFunction &declare,
                     const Factory         &factory)
     {
-      entries()[name] = Entry{description, declare, factory};
+      const auto [it, inserted] =
+        entries().emplace(name, Entry{description, declare, factory});
+      if (!inserted)
+        throw std::logic_error(
+          "fdas: two plugins of one kind are registered under the name '" +
+          name + "' ('" + it->second.description + "' and '" + description +
+          "'); give the new plugin a name of its own.");
       return true;
     }
 
