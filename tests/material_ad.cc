@@ -11,6 +11,7 @@
 
 #include <random>
 
+#include "plugin_test_tools.h"
 #include "tests.h"
 
 using namespace dealii;
@@ -53,9 +54,11 @@ total_energy(const MaterialModel::Interface<dim>     &m,
   return e;
 }
 
+/// The largest relative errors of the AD tangent against finite differences
+/// of the stress and of the stress against finite differences of the energy.
 template <int dim>
-void
-check_model(const std::string &name, const std::string &settings)
+std::pair<double, double>
+model_errors(const std::string &name, const std::string &settings)
 {
   auto                                   m = make<dim>(name, settings);
   std::mt19937                           gen(42);
@@ -112,14 +115,39 @@ check_model(const std::string &name, const std::string &settings)
               }
         }
     }
-  check(max_tangent_error < 1e-6,
-        name + " " + std::to_string(dim) +
-          "D: AD tangent = FD of stress (rel 1e-6)",
-        std::to_string(max_tangent_error));
-  check(max_stress_error < 1e-6,
-        name + " " + std::to_string(dim) +
-          "D: AD stress = FD of energy (rel 1e-6)",
-        std::to_string(max_stress_error));
+  return {max_tangent_error, max_stress_error};
+}
+
+/// Every registered material model with its defaults (none is named, so a
+/// new model is covered without touching this test or its output); the
+/// registry must hold what the source files register.
+template <int dim>
+void
+check_every_model()
+{
+  const std::string names =
+    PluginRegistry<MaterialModel::Interface<dim>>::pattern_string();
+  check(!names.empty() &&
+          names == names_registered_in_sources("FDAS_REGISTER_MATERIAL_MODEL"),
+        std::to_string(dim) + "D: every material model of source/ registered",
+        names);
+  std::string bad_tangent, bad_stress;
+  for (const auto &name : Utilities::split_string_list(names, '|'))
+    {
+      const auto [tangent_error, stress_error] = model_errors<dim>(name, "");
+      if (!(tangent_error < 1e-6))
+        bad_tangent += " " + name + " " + std::to_string(tangent_error);
+      if (!(stress_error < 1e-6))
+        bad_stress += " " + name + " " + std::to_string(stress_error);
+    }
+  check(bad_tangent.empty(),
+        std::to_string(dim) +
+          "D, every material model: AD tangent = FD of stress (rel 1e-6)",
+        bad_tangent);
+  check(bad_stress.empty(),
+        std::to_string(dim) +
+          "D, every material model: AD stress = FD of energy (rel 1e-6)",
+        bad_stress);
 }
 
 template <int dim>
@@ -209,16 +237,8 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   InitLog                          log;
-  // Every registered material, with its default parameters: a new plugin
-  // is covered without touching this test.
-  const std::string names =
-    PluginRegistry<MaterialModel::Interface<2>>::pattern_string();
-  deallog << "registered: " << names << std::endl;
-  for (const auto &name : Utilities::split_string_list(names, '|'))
-    {
-      check_model<2>(name, "");
-      check_model<3>(name, "");
-    }
+  check_every_model<2>();
+  check_every_model<3>();
   check_neo_hookean_closed_form<2>();
   check_neo_hookean_closed_form<3>();
   check_simple_shear();

@@ -1,9 +1,14 @@
-// The geometry and actuation registries hold every plugin under its
-// documented name for dim 2 and 3, and every plugin parses its defaults
-// (except where the defaults cannot work: 'mesh file' needs a file, 'disk',
-// 'bell' and 'ephyra' are 3D only and say so).
+// Every registry holds, for dim 2 and 3, exactly the plugins that the source
+// files register (a plugin file left out of the library would be missing),
+// and every geometry and actuation plugin parses its defaults or refuses them
+// with an InputError naming its own subsection (e.g. a 3D-only geometry in
+// 2D, 'mesh file' without a file). No plugin is named here: a new plugin is
+// covered without touching this test or its output.
 #include <fdas/actuation/direction_field.h>
 #include <fdas/actuation/stretch_field.h>
+#include <fdas/coupling/delta_kernel.h>
+#include <fdas/material_model/interface.h>
+#include <fdas/postprocess/interface.h>
 #include <fdas/solid/geometry/interface.h>
 
 #include "plugin_test_tools.h"
@@ -13,24 +18,61 @@ using namespace dealii;
 
 template <class Base>
 void
-check_registry(const std::string &what, const std::string &expected)
+check_names(const std::string &what, const std::string &macro)
 {
-  const std::string names = fdas::PluginRegistry<Base>::pattern_string();
-  deallog << what << ": " << names << std::endl;
-  check(names == expected, what + " names");
-  for (const auto &name : Utilities::split_string_list(names, '|'))
-    {
-      std::string message = "parsed";
-      try
-        {
-          make_plugin<Base>(name, "");
-        }
-      catch (const fdas::InputError &e)
-        {
-          message = e.what();
-        }
-      deallog << "  " << name << " with defaults: " << message << std::endl;
-    }
+  const std::string names    = fdas::PluginRegistry<Base>::pattern_string();
+  const std::string expected = names_registered_in_sources(macro);
+  check(!names.empty() && names == expected,
+        what + ": the registry holds the plugins of " + macro + " in source/",
+        "registry '" + names + "', sources '" + expected + "'");
+}
+
+template <class Base>
+void
+check_defaults(const std::string &what, const std::string &section)
+{
+  std::string bad;
+  for (const auto &name : Utilities::split_string_list(
+         fdas::PluginRegistry<Base>::pattern_string(), '|'))
+    try
+      {
+        make_plugin<Base>(name, "");
+      }
+    catch (const fdas::InputError &e)
+      {
+        if (std::string(e.what()).find("parameter '" + section) ==
+            std::string::npos)
+          bad += " " + name + ": " + e.what();
+      }
+  check(bad.empty(),
+        what + ": every plugin parses its defaults or refuses them naming '" +
+          section + "'",
+        bad);
+}
+
+template <int dim>
+void
+check_registries()
+{
+  const std::string d = std::to_string(dim) + "D ";
+  check_names<fdas::Geometry::Interface<dim>>(d + "geometries",
+                                              "FDAS_REGISTER_GEOMETRY");
+  check_names<fdas::Actuation::DirectionField<dim>>(
+    d + "direction fields", "FDAS_REGISTER_DIRECTION_FIELD");
+  check_names<fdas::Actuation::StretchField<dim>>(
+    d + "stretch fields", "FDAS_REGISTER_STRETCH_FIELD");
+  check_names<fdas::MaterialModel::Interface<dim>>(
+    d + "material models", "FDAS_REGISTER_MATERIAL_MODEL");
+  check_names<fdas::Postprocess::Interface<dim>>(d + "postprocessors",
+                                                 "FDAS_REGISTER_POSTPROCESSOR");
+  check_names<fdas::Coupling::DeltaKernel<dim>>(d + "delta kernels",
+                                                "FDAS_REGISTER_DELTA_KERNEL");
+  check_defaults<fdas::Geometry::Interface<dim>>(d + "geometries",
+                                                 "Solid/Geometry");
+  check_defaults<fdas::Actuation::DirectionField<dim>>(
+    d + "direction fields", "Solid/Actuation/Direction field");
+  check_defaults<fdas::Actuation::StretchField<dim>>(
+    d + "stretch fields", "Solid/Actuation/Stretch field");
 }
 
 int
@@ -38,18 +80,8 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   InitLog                          log;
-  check_registry<fdas::Geometry::Interface<2>>(
-    "2D geometries", "ball|bell|box|disk|ephyra|mesh file");
-  check_registry<fdas::Geometry::Interface<3>>(
-    "3D geometries", "ball|bell|box|disk|ephyra|mesh file");
-  check_registry<fdas::Actuation::DirectionField<2>>(
-    "2D direction fields", "azimuthal|expression|fixed|radial");
-  check_registry<fdas::Actuation::DirectionField<3>>(
-    "3D direction fields", "azimuthal|expression|fixed|radial");
-  check_registry<fdas::Actuation::StretchField<2>>(
-    "2D stretch fields", "alternating surfaces|expression|none");
-  check_registry<fdas::Actuation::StretchField<3>>(
-    "3D stretch fields", "alternating surfaces|expression|none");
+  check_registries<2>();
+  check_registries<3>();
 
   // The default 3D scenes build: the paper's plate, disk, bell and ephyra,
   // the ball.

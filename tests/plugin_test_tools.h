@@ -15,8 +15,12 @@
 
 #include <fdas/core/plugin_registry.h>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -35,6 +39,33 @@ make_plugin(const std::string &name, const std::string &settings)
   plugin->parse_parameters(prm);
   prm.leave_subsection();
   return plugin;
+}
+
+/// The names registered with @p macro (e.g. FDAS_REGISTER_GEOMETRY) in the
+/// source files under FDAS_SOURCE_DIR/source, sorted and separated by '|'
+/// like PluginRegistry::pattern_string(): a plugin file that is not built
+/// into the library is missing from the registry but not from this list.
+inline std::string
+names_registered_in_sources(const std::string &macro)
+{
+  const std::regex      call(macro + "\\(\\s*[^,]+,\\s*\"([^\"]*)\"");
+  std::set<std::string> names;
+  for (const auto &f : std::filesystem::recursive_directory_iterator(
+         std::string(FDAS_SOURCE_DIR) + "/source"))
+    if (f.path().extension() == ".cc")
+      {
+        std::ifstream      in(f.path());
+        std::ostringstream text;
+        text << in.rdbuf();
+        const std::string s = text.str();
+        for (std::sregex_iterator m(s.begin(), s.end(), call), end; m != end;
+             ++m)
+          names.insert((*m)[1]);
+      }
+  std::string joined;
+  for (const auto &n : names)
+    joined += (joined.empty() ? "" : "|") + n;
+  return joined;
 }
 
 /// Runs @p f, expects an exception of type E and returns its message
