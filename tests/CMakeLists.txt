@@ -6,6 +6,11 @@ set(TEST_TIME_LIMIT 600)
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 # The mpirun=3 variants run on this 2-core machine too.
 set(DEAL_II_MPIEXEC_PREFLAGS ${DEAL_II_MPIEXEC_PREFLAGS} --oversubscribe)
+# numdiff compares with deal.II's -a 1e-6 -r 1e-8 unless tests/NAME.numdiff gives the
+# options (and says why): printed digits that round-off can change
+# (scripts/numdiff-tolerances).
+set(NUMDIFF_EXECUTABLE ${CMAKE_SOURCE_DIR}/scripts/numdiff-tolerances
+    CACHE FILEPATH "numdiff with the tolerances of tests/NAME.numdiff" FORCE)
 deal_ii_pickup_tests()
 
 # doc/parameters.md must match what the code declares.

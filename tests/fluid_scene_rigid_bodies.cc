@@ -17,6 +17,9 @@
 //    velocity is not solenoidal near the markers): measured 1.5e-4 in c_D,
 //    checked to 1e-3. Removing the slip at X^n instead of X^(n+1) gives 1.4e-3;
 //    markers moving the wrong way give 70 % (at Re 20).
+// The forces print with 6 significant digits after many time steps: round-off
+// may change the last one, so numdiff accepts one unit in the 6th digit.
+// numdiff: -a 1e-6 -r 1e-5
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 

@@ -25,15 +25,16 @@ namespace fdas
         "Entries 'COLUMN OPERATION REFERENCE [TOLERANCE]' separated by ';'. "
         "COLUMN is a statistics column (e.g. u_y(A)), OPERATION one of final, "
         "mean, amplitude, frequency, max, min, range, average; REFERENCE a "
-        "number or 'none'. max, min, range (max - min, peak to peak) and "
+        "number, 'none' or another column (compared with the same OPERATION "
+        "on it, e.g. for a symmetry: 'u_y(P) final u_y(Q) 1e-8'). max, min, range (max - min, peak to peak) and "
         "average (the time average by the trapezoidal rule) are over t >= "
         "'Analysis start time'. "
         "With a TOLERANCE the run fails (exit code 4) if the relative error "
         "(the absolute error for a zero reference) exceeds it. "
         "mean and amplitude are (max + min)/2 and (max - min)/2 over the last "
         "full period, frequency counts upward crossings of the mean; "
-        "without two such crossings they are nan, with a 'note:' line "
-        "saying why (and a TOLERANCE then fails).");
+        "without two such crossings they are undefined: no 'result:' line "
+        "but a 'note:' line saying why (and a TOLERANCE then fails).");
       prm.declare_entry(
         "Analysis start time",
         "0",
@@ -87,15 +88,19 @@ namespace fdas
                 "in final|mean|amplitude|frequency|max|min|range|average");
           if (ref != "none")
             {
+              // A number, or else another column (the same operation on it):
+              // 'u_y(P) final u_y(Q) 1e-8' asserts a symmetry.
+              std::size_t end = 0;
               try
                 {
-                  q.reference = std::stod(ref);
+                  q.reference = std::stod(ref, &end);
                 }
               catch (...)
+                {}
+              if (!q.reference || end != ref.size())
                 {
-                  throw InputError(path,
-                                   "reference '" + ref +
-                                     "' is not a number or 'none'");
+                  q.reference.reset();
+                  q.reference_column = ref;
                 }
             }
           quantities.push_back(q);
@@ -148,106 +153,127 @@ namespace fdas
     }
 
     template <int dim>
+    double
+    ReferenceComparison<dim>::evaluate(const Statistics  &stats,
+                                       const std::string &column,
+                                       const std::string &operation) const
+    {
+      if (!stats.has_column(column))
+        {
+          std::string available;
+          for (const auto &n : stats.column_names())
+            available += (available.empty() ? "" : ", ") + n;
+          throw InputError("Postprocess/reference comparison/Quantities",
+                           "no statistics column '" + column +
+                             "'; available: " + available);
+        }
+      const double              nan = std::numeric_limits<double>::quiet_NaN();
+      const std::vector<double> t   = stats.column("time");
+      const std::vector<double> y   = stats.column(column);
+      if (operation == "final")
+        return y.back();
+      if (operation == "max" || operation == "min" || operation == "range")
+        {
+          double hi = -std::numeric_limits<double>::infinity(), lo = -hi;
+          for (std::size_t i = 0; i < y.size(); ++i)
+            if (t[i] >= start_time - 1e-12)
+              {
+                hi = std::max(hi, y[i]);
+                lo = std::min(lo, y[i]);
+              }
+          if (hi < lo)
+            return nan;
+          return operation == "max" ? hi : operation == "min" ? lo : hi - lo;
+        }
+      if (operation == "average")
+        {
+          // Time average by the trapezoidal rule over the window.
+          double integral = 0, length = 0;
+          for (std::size_t i = 1; i < y.size(); ++i)
+            if (t[i - 1] >= start_time - 1e-12)
+              {
+                integral += 0.5 * (y[i] + y[i - 1]) * (t[i] - t[i - 1]);
+                length += t[i] - t[i - 1];
+              }
+          return length > 0 ? integral / length : nan;
+        }
+      const auto p = periodic_analysis(t, y, start_time);
+      return (operation == "mean"      ? p[0] :
+              operation == "amplitude" ? p[1] :
+                                         p[2]);
+    }
+
+    template <int dim>
     void
     ReferenceComparison<dim>::finalize(const Simulator<dim> &,
                                        const Statistics &stats,
                                        std::ostream     &out)
     {
-      const std::vector<double> t = stats.column("time");
-      std::string               failures;
+      std::string failures;
       for (const auto &q : quantities)
         {
-          if (!stats.has_column(q.column))
-            {
-              std::string available;
-              for (const auto &n : stats.column_names())
-                available += (available.empty() ? "" : ", ") + n;
-              throw InputError("Postprocess/reference comparison/Quantities",
-                               "no statistics column '" + q.column +
-                                 "'; available: " + available);
-            }
-          const std::vector<double> y = stats.column(q.column);
-          double                    value;
-          if (q.operation == "final")
-            value = y.back();
-          else if (q.operation == "max" || q.operation == "min" ||
-                   q.operation == "range")
-            {
-              double hi = -std::numeric_limits<double>::max(), lo = -hi;
-              for (std::size_t i = 0; i < y.size(); ++i)
-                if (t[i] >= start_time - 1e-12)
-                  {
-                    hi = std::max(hi, y[i]);
-                    lo = std::min(lo, y[i]);
-                  }
-              value = q.operation == "max" ? hi :
-                      q.operation == "min" ? lo :
-                                             hi - lo;
-            }
-          else if (q.operation == "average")
-            {
-              // Time average by the trapezoidal rule over the window.
-              double integral = 0, length = 0;
-              for (std::size_t i = 1; i < y.size(); ++i)
-                if (t[i - 1] >= start_time - 1e-12)
-                  {
-                    integral += 0.5 * (y[i] + y[i - 1]) * (t[i] - t[i - 1]);
-                    length += t[i] - t[i - 1];
-                  }
-              value = length > 0 ? integral / length :
-                                   std::numeric_limits<double>::quiet_NaN();
-            }
-          else
-            {
-              const auto p = periodic_analysis(t, y, start_time);
-              value        = (q.operation == "mean"      ? p[0] :
-                              q.operation == "amplitude" ? p[1] :
-                                                           p[2]);
-            }
-          std::ostringstream line;
-          line << std::setprecision(6) << "result: " << q.column << ' '
-               << q.operation << " = " << value << " reference = ";
-          if (q.reference && *q.reference != 0)
-            line << *q.reference << " relative_error = "
-                 << std::abs(value - *q.reference) / std::abs(*q.reference);
-          else if (q.reference)
-            line << "0 relative_error = none";
-          else
-            line << "none relative_error = none";
-          out << line.str() << '\n';
+          const double value = evaluate(stats, q.column, q.operation);
+          const std::optional<double> reference =
+            q.reference_column.empty() ?
+              q.reference :
+              std::optional<double>(
+                evaluate(stats, q.reference_column, q.operation));
           const bool windowed = q.operation == "max" || q.operation == "min" ||
                                 q.operation == "range" ||
                                 q.operation == "average";
-          if (std::isnan(value) && windowed)
-            out << "note: " << q.column << " " << q.operation
-                << " is undefined: no statistics rows at t >= " << start_time
-                << " ('Analysis start time' after the end of the run)\n";
-          else if (std::isnan(value))
-            out << "note: " << q.column << " " << q.operation
-                << " is undefined: the column has fewer than two upward "
-                   "crossings of its mid-range at t >= "
-                << start_time
-                << " (a steady or not yet periodic signal, or too few "
-                   "rows); run longer, start the analysis later "
-                   "('Analysis start time') or perturb the flow\n";
+          // An undefined quantity gets no result line, only the reason.
+          for (const auto &[column, v] :
+               {std::make_pair(q.column, value),
+                std::make_pair(q.reference_column,
+                               reference ? *reference : 0.)})
+            if (std::isnan(v) && windowed)
+              out << "note: " << column << " " << q.operation
+                  << " is undefined: no statistics rows at t >= " << start_time
+                  << " ('Analysis start time' after the end of the run)\n";
+            else if (std::isnan(v))
+              out << "note: " << column << " " << q.operation
+                  << " is undefined: the column has fewer than two upward "
+                     "crossings of its mid-range at t >= "
+                  << start_time
+                  << " (a steady or not yet periodic signal, or too few "
+                     "rows); run longer, start the analysis later "
+                     "('Analysis start time') or perturb the flow\n";
+          const bool defined =
+            !std::isnan(value) && !(reference && std::isnan(*reference));
+          if (defined)
+            {
+              std::ostringstream line;
+              line << std::setprecision(6) << "result: " << q.column << ' '
+                   << q.operation << " = " << value << " reference = ";
+              if (reference && *reference != 0)
+                line << *reference << " relative_error = "
+                     << std::abs(value - *reference) / std::abs(*reference);
+              else if (reference)
+                line << "0 relative_error = none";
+              else
+                line << "none relative_error = none";
+              out << line.str() << '\n';
+            }
           if (q.tolerance)
             {
               const double error =
-                (*q.reference == 0) ?
+                (*reference == 0) ?
                   std::abs(value) :
-                  std::abs(value - *q.reference) / std::abs(*q.reference);
-              const bool ok = (error <= *q.tolerance);
-              out << "check: " << q.column << ' ' << q.operation
-                  << (*q.reference == 0 ? " absolute" : " relative")
+                  std::abs(value - *reference) / std::abs(*reference);
+              const bool        ok      = defined && (error <= *q.tolerance);
+              const std::string against = q.reference_column.empty() ?
+                                            "" :
+                                            " against " + q.reference_column;
+              out << "check: " << q.column << ' ' << q.operation << against
+                  << (*reference == 0 ? " absolute" : " relative")
                   << " error <= " << *q.tolerance << ": "
                   << (ok ? "passed" : "FAILED") << '\n';
               if (!ok)
                 {
                   std::ostringstream f;
                   f << std::setprecision(6) << q.column << ' ' << q.operation
-                    << " = " << value << " against " << *q.reference
-                    << " (error " << error << ", tolerance " << *q.tolerance
-                    << ")";
+                    << " = " << value << " against " << *reference << " (error "
+                    << error << ", tolerance " << *q.tolerance << ")";
                   failures += (failures.empty() ? "" : "; ") + f.str();
                 }
             }

@@ -47,11 +47,20 @@ namespace fdas
                         const double               t0);
 
     private:
+      /// OPERATION on a column over the analysis window; NaN where it is
+      /// undefined. An unknown column is an InputError.
+      double
+      evaluate(const Statistics  &statistics,
+               const std::string &column,
+               const std::string &operation) const;
+
       struct Quantity
       {
         std::string           column;
         std::string           operation;
         std::optional<double> reference;
+        /// Set instead of @p reference: the reference is this column.
+        std::string           reference_column;
         std::optional<double> tolerance;
       };
       std::vector<Quantity> quantities;
