@@ -190,8 +190,9 @@ STABILITY_FOOTER = """
   iterate that inverts an element (det F <= 0 at a quadrature point) stops the
   run with step, time, residuals and advice (exit code 2).
 - NaN or infinite residual: stops the same way.
-- Energies: `solid statistics` stops the run if the elastic or kinetic energy is
-  not finite or exceeds `Maximum energy`.
+- Energies: the run stops if a solid's elastic or kinetic energy is not finite
+  or exceeds its `Solid/Maximum energy` (checked at every statistics step,
+  whichever postprocessors run).
 A run therefore either completes with converged steps or stops with a
 diagnosis; none continues on NaN.
 

@@ -6,6 +6,7 @@
 #include <fdas/core/memory_estimate.h>
 #include <fdas/core/parsed_function.h>
 #include <fdas/core/simulator.h>
+#include <fdas/solid/diagnostics.h>
 
 #include <cmath>
 #include <filesystem>
@@ -398,6 +399,12 @@ namespace fdas
   void
   Simulator<dim>::postprocess()
   {
+    // The solids' energy bound holds whichever postprocessors are listed.
+    for (const auto &solid : solid_bodies)
+      Solid::check_energy(*solid,
+                          Solid::compute_diagnostics(*solid),
+                          current_step,
+                          current_time);
     statistics.add_value("step", current_step);
     statistics.add_value("time", current_time);
     for (auto &p : postprocessors)

@@ -14,12 +14,6 @@ namespace fdas
     SolidStatistics<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
       prm.declare_entry(
-        "Maximum energy",
-        "1e30",
-        dealii::Patterns::Double(0),
-        "Stop with a diagnosis if the elastic or kinetic energy "
-        "exceeds this value (a diverging run).");
-      prm.declare_entry(
         "Stress statistics",
         "false",
         dealii::Patterns::Bool(),
@@ -32,7 +26,6 @@ namespace fdas
     void
     SolidStatistics<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      max_energy        = prm.get_double("Maximum energy");
       stress_statistics = prm.get_bool("Stress statistics");
     }
 
@@ -78,21 +71,6 @@ namespace fdas
             }
           add("newton_iterations", solid->last_newton_iterations());
           add("substeps", solid->last_substeps());
-
-          for (const auto &[name, value] :
-               {std::make_pair("elastic energy", d.elastic_energy),
-                std::make_pair("kinetic energy", d.kinetic_energy)})
-            if (!std::isfinite(value) || value > max_energy)
-              throw NumericalError(
-                sim.step(),
-                sim.time(),
-                (several ? std::string("the ") + name + " of solid '" +
-                             solid->name() + "'" :
-                           std::string("the solid's ") + name) +
-                  " is " + std::to_string(value) +
-                  " (bound 'Maximum energy' = " + std::to_string(max_energy) +
-                  "): the run diverges. Reduce 'Time step' or use "
-                  "'Solid/Time integrator = implicit'.");
         }
     }
 
@@ -105,4 +83,4 @@ FDAS_REGISTER_POSTPROCESSOR(
   fdas::Postprocess::SolidStatistics,
   "solid statistics",
   "energies, centre of mass and its velocity, min det F, "
-  "Newton iterations; stops a diverging run")
+  "Newton iterations")

@@ -2,6 +2,7 @@
 
 #include <deal.II/fe/fe_values.h>
 
+#include <fdas/core/input_error.h>
 #include <fdas/solid/diagnostics.h>
 
 #include <cmath>
@@ -153,6 +154,38 @@ namespace fdas
       return d;
     }
 
+    template <int dim>
+    void
+    check_energy(const SolidBody<dim> &solid,
+                 const Diagnostics    &d,
+                 const unsigned int    step,
+                 const double          time)
+    {
+      const double bound = solid.maximum_energy();
+      for (const auto &[name, value] :
+           {std::make_pair("elastic energy", d.elastic_energy),
+            std::make_pair("kinetic energy", d.kinetic_energy)})
+        if (!std::isfinite(value) || value > bound)
+          throw NumericalError(
+            step,
+            time,
+            std::string("the ") + name + " of solid '" + solid.name() +
+              "' is " + std::to_string(value) +
+              " (bound 'Maximum energy' = " + std::to_string(bound) +
+              "): the run diverges. Reduce 'Time step' or use "
+              "'Solid/Time integrator = implicit'.");
+    }
+
+    template void
+    check_energy(const SolidBody<2> &,
+                 const Diagnostics &,
+                 const unsigned int,
+                 const double);
+    template void
+    check_energy(const SolidBody<3> &,
+                 const Diagnostics &,
+                 const unsigned int,
+                 const double);
     template Diagnostics
     compute_diagnostics(const SolidBody<2> &, const bool);
     template Diagnostics

@@ -66,6 +66,13 @@ namespace fdas
                           Patterns::Double(0),
                           "rho_r = rho_s / rho_f (or the solid density in "
                           "solid-only scenes).");
+        prm.declare_entry(
+          "Maximum energy",
+          "1e30",
+          Patterns::Double(0),
+          "Stop with a diagnosis if the elastic or kinetic energy is not "
+          "finite or exceeds this value (a diverging run); checked at every "
+          "statistics step, whichever postprocessors run.");
         prm.declare_entry("Clamped boundary ids",
                           "",
                           Patterns::List(Patterns::Integer(0, 255), 0),
@@ -173,8 +180,9 @@ namespace fdas
     {
       prm.enter_subsection(section);
       {
-        scheme = TimeIntegrator::scheme_of(prm.get("Time integrator"));
-        rho_r  = prm.get_double("Density ratio");
+        scheme     = TimeIntegrator::scheme_of(prm.get("Time integrator"));
+        rho_r      = prm.get_double("Density ratio");
+        max_energy = prm.get_double("Maximum energy");
         if (scheme != TimeIntegrator::Scheme::quasi_static && !(rho_r > 0))
           throw InputError(
             "Solid/Density ratio",

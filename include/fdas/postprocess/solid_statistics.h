@@ -10,14 +10,14 @@ namespace fdas
     /**
      * Energies (the paper's strain energy E, the stored elastic energy,
      * kinetic energy), centre of mass and its velocity, smallest det F,
-     * Newton iterations. Also the run's guard: a NaN or an energy beyond
-     * the stated bound stops the run with a diagnosis.
+     * Newton iterations (the energy bound that stops a diverging run is
+     * the solid's own 'Maximum energy').
      */
     template <int dim>
     class SolidStatistics : public Interface<dim>
     {
     public:
-      /// Declares "Maximum energy".
+      /// Declares "Stress statistics".
       static void
       declare_parameters(dealii::ParameterHandler &prm);
 
@@ -28,8 +28,7 @@ namespace fdas
       execute(const Simulator<dim> &simulator, Statistics &statistics) override;
 
     private:
-      double max_energy        = 1e30;
-      bool   stress_statistics = false;
+      bool stress_statistics = false;
     };
   } // namespace Postprocess
 } // namespace fdas

@@ -47,6 +47,18 @@ namespace fdas
     Diagnostics
     compute_diagnostics(const SolidBody<dim> &solid,
                         const bool            with_stress = false);
+
+    /**
+     * The run's guard against a diverging solid: a NumericalError naming
+     * @p step, @p time, the solid and the energy if its elastic or kinetic
+     * energy in @p d is not finite or exceeds the solid's 'Maximum energy'.
+     */
+    template <int dim>
+    void
+    check_energy(const SolidBody<dim> &solid,
+                 const Diagnostics    &d,
+                 const unsigned int    step,
+                 const double          time);
   } // namespace Solid
 } // namespace fdas
 

@@ -311,6 +311,13 @@ namespace fdas
       }
       /// @}
 
+      /// The bound 'Maximum energy' on the elastic and kinetic energy.
+      double
+      maximum_energy() const
+      {
+        return max_energy;
+      }
+
       /// Sub-steps the last step needed (1 unless a step was halved).
       unsigned int
       last_substeps() const
@@ -412,7 +419,8 @@ namespace fdas
       std::unique_ptr<Geometry::Interface<dim>> geometry;
       std::unique_ptr<MaterialModel::Interface<dim>> material;
       Actuation::ActiveStrain<dim>                   active_strain;
-      double                                         rho_r = 1;
+      double                                         rho_r      = 1;
+      double                                         max_energy = 1e30;
       std::set<dealii::types::boundary_id>         clamped_ids, prescribed_ids;
       std::unique_ptr<dealii::FunctionParser<dim>> clamped_region;
       std::string                                  clamped_region_text;
