@@ -379,7 +379,9 @@ main(int argc, char **argv)
     deallog << "ephyra: R 0.25, 8 arms, L 0.25, w 0.12, h 0.03; planform area "
             << fmt(e.planform_area()) << ", h * area "
             << fmt(e.h * e.planform_area()) << std::endl;
-    check(fdas::PluginRegistry<Interface<3>>::has("ephyra"),
+    const auto names = dealii::Utilities::split_string_list(
+      fdas::PluginRegistry<Interface<3>>::pattern_string(), '|');
+    check(std::find(names.begin(), names.end(), "ephyra") != names.end(),
           "'ephyra' is a registered geometry");
     double previous_error = 0;
     for (unsigned int r = 0; r <= 3; ++r)

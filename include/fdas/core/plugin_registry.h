@@ -101,13 +101,6 @@ namespace fdas
       return it->second.factory();
     }
 
-    /// True if a plugin of this name exists.
-    static bool
-    has(const std::string &name)
-    {
-      return entries().count(name) > 0;
-    }
-
   private:
     struct Entry
     {

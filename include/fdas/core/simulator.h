@@ -93,12 +93,6 @@ namespace fdas
     {
       return statistics;
     }
-    /// End time of the run.
-    double
-    end_time_of_run() const
-    {
-      return end_time;
-    }
     /// Current time.
     double
     time() const

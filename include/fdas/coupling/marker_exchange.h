@@ -127,14 +127,6 @@ namespace fdas
                     const std::vector<double>                          &JxW,
                     const std::array<std::vector<double> *, dim> &fields) const;
 
-      /// Number of markers this rank owns (the positions of the last
-      /// reinit()).
-      std::size_t
-      n_local_markers() const
-      {
-        return n_local;
-      }
-
       /// Number of markers whose weights this rank holds (its own ones that
       /// touch its slab included).
       std::size_t

@@ -155,13 +155,6 @@ namespace fdas
         lower_corner += U * dt;
       }
 
-      /// Sets the origin (restart, tests).
-      void
-      set_origin(const dealii::Point<dim> &p)
-      {
-        lower_corner = p;
-      }
-
       /// First cell (along the last axis) of this rank's slab.
       unsigned int
       slab_begin() const

@@ -74,11 +74,6 @@ namespace fdas
       virtual double
       shear_modulus(const dealii::types::material_id id) const = 0;
 
-      /// The small-strain P-wave modulus (lambda + 2 G), for time-step
-      /// estimates.
-      virtual double
-      p_wave_modulus(const dealii::types::material_id id) const = 0;
-
       /// Rejects material ids the parameters do not cover (InputError).
       virtual void
       check_material_id(const dealii::types::material_id id) const = 0;

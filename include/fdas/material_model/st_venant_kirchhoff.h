@@ -51,12 +51,6 @@ namespace fdas
         return shear(id);
       }
 
-      double
-      p_wave_modulus(const dealii::types::material_id id) const override
-      {
-        return lame_lambda(id) + 2 * shear(id);
-      }
-
       void
       check_material_id(const dealii::types::material_id id) const override
       {
