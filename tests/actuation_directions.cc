@@ -5,6 +5,8 @@
 // sphere and the axis itself, 2D variants, expression directions, InputErrors.
 #include <fdas/actuation/direction_field.h>
 
+#include <tuple>
+
 #include "plugin_test_tools.h"
 #include "tests.h"
 
@@ -228,9 +230,7 @@ main(int argc, char **argv)
     deallog << "input errors" << std::endl;
     const std::vector<std::pair<std::string, std::string>> bad = {
       {"fixed", "set Direction = 0, 0, 0"},
-      {"fixed", "set Direction = 1, 0"},
       {"radial", "set Axis direction = 0, 0, 0"},
-      {"azimuthal", "set Axis point = 0, 0"},
       {"expression", "set Function expression = 1; 0"},
       {"expression", "set Function expression = x +* y; 0; 0"},
       {"expression", "set Function constants = a:2"}};
@@ -243,6 +243,21 @@ main(int argc, char **argv)
         check(m.find("Solid/Actuation/Direction fields/" + name + "/") !=
                 std::string::npos,
               name + " " + setting);
+      }
+    // Points and vectors hold exactly dim numbers (their pattern): a wrong
+    // count is refused while the file is read, naming the entry.
+    for (const auto &[name, entry, setting] :
+         {std::make_tuple("fixed", "Direction", "set Direction = 1, 0"),
+          std::make_tuple("azimuthal", "Axis point", "set Axis point = 0, 0")})
+      {
+        const std::string m = expect_exception<ExceptionBase>(
+          [&] { make_plugin<DirectionField<3>>(name, setting); });
+        check(m.find(std::string("entry named ") + entry) !=
+                  std::string::npos &&
+                m.find("of length 3...3") != std::string::npos,
+              std::string(name) + " " + setting +
+                ": refused by the pattern (3 numbers)",
+              m);
       }
   }
   return n_failed_checks() != 0;

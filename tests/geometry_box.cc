@@ -98,15 +98,20 @@ main(int argc, char **argv)
 
   {
     deallog << "input errors" << std::endl;
-    const std::string m1 = expect_exception<fdas::InputError>(
+    // The pattern holds exactly dim numbers: a wrong count is refused while
+    // the file is read, naming the entry.
+    const std::string m1 = expect_exception<ExceptionBase>(
       [] { make_plugin<Interface<2>>("box", "set Origin = 0, 0, 0"); });
-    deallog << m1 << std::endl;
-    check(m1.find("Solid/Geometry/box/Origin") != std::string::npos,
-          "three origin values in 2D");
-    const std::string m2 = expect_exception<fdas::InputError>(
+    check(m1.find("entry named Origin") != std::string::npos &&
+            m1.find("of length 2...2") != std::string::npos,
+          "three origin values in 2D: refused by the pattern (2 numbers)",
+          m1);
+    const std::string m2 = expect_exception<ExceptionBase>(
       [] { make_plugin<Interface<3>>("box", "set Origin = 0, 0"); });
-    deallog << m2 << std::endl;
-    check(m2.find("Origin") != std::string::npos, "two origin values in 3D");
+    check(m2.find("entry named Origin") != std::string::npos &&
+            m2.find("of length 3...3") != std::string::npos,
+          "two origin values in 3D: refused by the pattern (3 numbers)",
+          m2);
     const std::string m3 = expect_exception<fdas::InputError>(
       [] { make_plugin<Interface<3>>("box", "set Thickness = 0"); });
     deallog << m3 << std::endl;

@@ -23,7 +23,7 @@ namespace fdas
                         "direction: use 'Direction'; angle: use 'Angle'.");
       prm.declare_entry("Direction",
                         dim == 2 ? "1, 0" : "1, 0, 0",
-                        Patterns::List(Patterns::Double(), 2, 3),
+                        list_of_doubles(dim),
                         "Contraction direction, dim comma-separated components "
                         "(normalized here; must not be zero).");
       prm.declare_entry("Angle",
@@ -43,8 +43,7 @@ namespace fdas
       a = dealii::Tensor<1, dim>();
       if (prm.get("Specify by") == "direction")
         {
-          const auto v =
-            get_double_list(prm, "Direction", fixed_path + "Direction", dim);
+          const auto v = get_double_list(prm, "Direction");
           for (unsigned int d = 0; d < dim; ++d)
             a[d] = v[d];
           if (!(a.norm() > 0))

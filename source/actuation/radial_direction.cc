@@ -12,14 +12,14 @@ namespace fdas
       using namespace dealii;
       prm.declare_entry("Axis point",
                         zero_list(dim),
-                        Patterns::List(Patterns::Double(), 2, 3),
+                        list_of_doubles(dim),
                         "A point on the axis (3D) or the centre (2D); dim "
                         "comma-separated values.");
       if (dim == 3)
         prm.declare_entry(
           "Axis direction",
           "0, 1, 0",
-          Patterns::List(Patterns::Double(), 3, 3),
+          list_of_doubles(3),
           "Direction of the axis (3 values, nonzero; normalized "
           "here). The default is the y axis, the axis of the "
           "'disk' and 'bell' geometries.");
@@ -36,12 +36,11 @@ namespace fdas
     void
     RadialDirection<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      axis_point     = get_point<dim>(prm, "Axis point", path + "Axis point");
+      axis_point     = get_point<dim>(prm, "Axis point");
       axis_direction = dealii::Tensor<1, 3>();
       if (dim == 3)
         {
-          const auto v =
-            get_double_list(prm, "Axis direction", path + "Axis direction", 3);
+          const auto v = get_double_list(prm, "Axis direction");
           for (unsigned int d = 0; d < 3; ++d)
             axis_direction[d] = v[d];
           if (!(axis_direction.norm() > 0))

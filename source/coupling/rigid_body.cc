@@ -9,6 +9,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <fdas/core/input_error.h>
+#include <fdas/core/parameter_lists.h>
 #include <fdas/core/parsed_function.h>
 #include <fdas/coupling/rigid_body.h>
 
@@ -29,28 +30,6 @@ namespace fdas
       vars(const int dim)
       {
         return dim == 2 ? "x,y,t" : "x,y,z,t";
-      }
-
-      template <int dim>
-      Point<dim>
-      parse_point(const std::string &s, const std::string &where)
-      {
-        const auto parts = Utilities::split_string_list(s);
-        if (parts.size() != dim)
-          throw InputError(where,
-                           "needs " + std::to_string(dim) +
-                             " comma-separated numbers, got '" + s + "'");
-        Point<dim> p;
-        for (unsigned int d = 0; d < dim; ++d)
-          try
-            {
-              p[d] = std::stod(parts[d]);
-            }
-          catch (...)
-            {
-              throw InputError(where, "'" + parts[d] + "' is not a number");
-            }
-        return p;
       }
 
       // Offset (in h) of the effective no-slip surface outside the outermost
@@ -109,8 +88,8 @@ namespace fdas
       prm.leave_subsection();
       prm.declare_entry(
         "Center",
-        dim == 2 ? "0, 0" : "0, 0, 0",
-        Patterns::Anything(),
+        zero_list(dim),
+        list_of_doubles(dim),
         "Centre of a disk / cylinder; the point about which the torque is reported "
         "(for a box or a mesh file too).");
       prm.declare_entry("Radius",
@@ -123,12 +102,12 @@ namespace fdas
         Patterns::Double(0),
         "3D disk: length of the cylinder along z (centred on 'Center').");
       prm.declare_entry("Lower corner",
-                        dim == 2 ? "0, 0" : "0, 0, 0",
-                        Patterns::Anything(),
+                        zero_list(dim),
+                        list_of_doubles(dim),
                         "Box: lower corner.");
       prm.declare_entry("Upper corner",
                         dim == 2 ? "1, 1" : "1, 1, 1",
-                        Patterns::Anything(),
+                        list_of_doubles(dim),
                         "Box: upper corner.");
       prm.declare_entry(
         "Marker spacing",
@@ -191,11 +170,11 @@ namespace fdas
           mesh_file.parse_parameters(prm); // reads the file: errors now
           prm.leave_subsection();
         }
-      center = parse_point<dim>(prm.get("Center"), path + "/Center");
-      radius = prm.get_double("Radius");
-      length = prm.get_double("Length");
-      lower = parse_point<dim>(prm.get("Lower corner"), path + "/Lower corner");
-      upper = parse_point<dim>(prm.get("Upper corner"), path + "/Upper corner");
+      center          = get_point<dim>(prm, "Center");
+      radius          = prm.get_double("Radius");
+      length          = prm.get_double("Length");
+      lower           = get_point<dim>(prm, "Lower corner");
+      upper           = get_point<dim>(prm, "Upper corner");
       spacing         = prm.get_double("Marker spacing");
       retraction_text = prm.get("Retraction");
       if (retraction_text != "calibrated")

@@ -20,7 +20,7 @@ namespace fdas
       using namespace dealii;
       prm.declare_entry("Center",
                         zero_list(dim),
-                        Patterns::List(Patterns::Double(), 2, 3),
+                        list_of_doubles(dim),
                         "Centre of the disk (2D) or sphere (3D); the first "
                         "dim values are used.");
       prm.declare_entry("Radius",
@@ -39,7 +39,7 @@ namespace fdas
     void
     Ball<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      center        = get_point<dim>(prm, "Center", ball_path + "Center");
+      center        = get_point<dim>(prm, "Center");
       radius        = prm.get_double("Radius");
       n_refinements = prm.get_integer("Global refinements");
       if (!(radius > 0))

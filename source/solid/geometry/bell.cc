@@ -62,7 +62,7 @@ namespace fdas
       using namespace dealii;
       prm.declare_entry("Center",
                         zero_list(dim),
-                        Patterns::List(Patterns::Double(), 2, 3),
+                        list_of_doubles(dim),
                         "Centre of the ellipsoid (3 values); the apex of the "
                         "bell is at Center + (0, R2, 0).");
       prm.declare_entry("Semi-axis R1",
@@ -130,7 +130,7 @@ namespace fdas
         throw InputError("Solid/Geometry",
                          "the geometry 'bell' is a 3D shell of revolution; it "
                          "has no 2D version. Run in 3D, or use 'box' in 2D.");
-      center = get_point<dim>(prm, "Center", bell_path + "Center");
+      center = get_point<dim>(prm, "Center");
       R1     = prm.get_double("Semi-axis R1");
       R2     = prm.get_double("Semi-axis R2");
       R3     = prm.get_double("Semi-axis R3");

@@ -20,7 +20,7 @@ namespace fdas
       prm.declare_entry(
         "Origin",
         zero_list(dim),
-        Patterns::List(Patterns::Double(), 2, 3),
+        list_of_doubles(dim),
         "The corner (x0, y0[, z0]) with the smallest coordinates; "
         "exactly dim comma-separated values (2 in 2D, 3 in 3D).");
       prm.declare_entry("Length",
@@ -57,7 +57,7 @@ namespace fdas
     void
     Box<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      origin    = get_point<dim>(prm, "Origin", box_path + "Origin");
+      origin    = get_point<dim>(prm, "Origin");
       length    = prm.get_double("Length");
       thickness = prm.get_double("Thickness");
       width     = prm.get_double("Width");

@@ -26,7 +26,7 @@ namespace fdas
       prm.declare_entry(
         "Center",
         zero_list(dim),
-        Patterns::List(Patterns::Double(), 2, 3),
+        list_of_doubles(dim),
         "Centre of the disk's mid-surface (3 values). The disk "
         "occupies distance <= R from this point in the x-z plane "
         "and |y - y_c| <= h/2.");
@@ -61,7 +61,7 @@ namespace fdas
         throw InputError("Solid/Geometry",
                          "the geometry 'disk' is a 3D circular plate; in 2D a "
                          "plate cross-section is a rectangle: use 'box'.");
-      center    = get_point<dim>(prm, "Center", disk_path + "Center");
+      center    = get_point<dim>(prm, "Center");
       radius    = prm.get_double("Radius");
       thickness = prm.get_double("Thickness");
       if (!(radius > 0))

@@ -45,7 +45,7 @@ namespace fdas
       prm.declare_entry(
         "Center",
         zero_list(dim),
-        Patterns::List(Patterns::Double(), 2, 3),
+        list_of_doubles(dim),
         "Centre of the disk's mid-surface (3 values). The body lies in "
         "|y - y_c| <= h/2; its axis (s = 0) is the line through this "
         "point along y.");
@@ -117,7 +117,7 @@ namespace fdas
         throw InputError("Solid/Geometry",
                          "the geometry 'ephyra' is a 3D plate with arms; it "
                          "has no 2D version. Run in 3D, or use 'box' in 2D.");
-      center     = get_point<dim>(prm, "Center", ephyra_path + "Center");
+      center     = get_point<dim>(prm, "Center");
       radius     = prm.get_double("Disk radius");
       n_arms     = prm.get_integer("Number of arms");
       arm_length = prm.get_double("Arm length");
