@@ -7,8 +7,6 @@
 #include <fdas/core/input_error.h>
 #include <fdas/core/simulator.h>
 
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -25,8 +23,11 @@ namespace fdas
         << "fdas: fictitious domain / active strain fluid-structure interaction\n\n"
            "usage:\n"
            "  fdas SCENE.prm              run a scene (mpirun -np N fdas SCENE.prm for MPI)\n"
-           "  fdas --print-parameters     print every parameter with its default,\n"
-           "                              pattern and documentation\n"
+           "  fdas --print-parameters [2|3]\n"
+           "                              print every parameter of a 2D (default) or\n"
+           "                              3D scene with its default and documentation\n"
+           "  fdas --print-parameters FILE.prm\n"
+           "                              the same with the values FILE.prm sets\n"
            "  fdas --help                 this text\n\n"
            "Scenes ship in prm/ (quickstart.prm, paper/, benchmarks/); the dimension\n"
            "is the scene's parameter 'Dimension'. Output goes to 'Output/Directory'\n"
@@ -55,38 +56,6 @@ namespace fdas
                    "bodies/Number of bodies = N'";
         }
       return out;
-    }
-
-    // One entry: documentation, pattern, then "set name = default"; the
-    // result is itself a valid parameter file.
-    void
-    print_tree(const boost::property_tree::ptree &tree,
-               std::ostream                      &out,
-               const std::string                 &indent)
-    {
-      for (const auto &[name, node] : tree)
-        if (node.count("value") && node.count("pattern_description"))
-          {
-            std::istringstream doc(node.get<std::string>("documentation"));
-            std::string        paragraph;
-            while (std::getline(doc, paragraph))
-              for (const auto &line :
-                   dealii::Utilities::break_text_into_lines(paragraph,
-                                                            76 - indent.size()))
-                out << indent << "# " << line << '\n';
-            out << indent
-                << "# Pattern: " << node.get<std::string>("pattern_description")
-                << '\n'
-                << indent << "set " << name << " = "
-                << node.get<std::string>("default_value") << "\n\n";
-          }
-      for (const auto &[name, node] : tree)
-        if (!(node.count("value") && node.count("pattern_description")))
-          {
-            out << indent << "subsection " << name << "\n";
-            print_tree(node, out, indent + "  ");
-            out << indent << "end\n\n";
-          }
     }
 
     // A file that deal.II would read as "all defaults" (empty, no 'set'
@@ -133,6 +102,70 @@ namespace fdas
                          "--print-parameters'), so nothing would run as meant");
     }
 
+    /// What a scene file fixes before its parameters can be declared.
+    struct SceneShape
+    {
+      int          dim            = 2;
+      unsigned int n_rigid_bodies = 0;
+      unsigned int n_solids       = 1;
+    };
+
+    // First pass over a scene: only the dimension and how many rigid-body
+    // and solid subsections to declare; the second pass checks everything.
+    SceneShape
+    read_scene_shape(const std::string &file)
+    {
+      dealii::ParameterHandler prm;
+      prm.declare_entry("Dimension", "2", dealii::Patterns::Integer(2, 3), "");
+      prm.declare_entry("Number of solids",
+                        "1",
+                        dealii::Patterns::Integer(1),
+                        "");
+      prm.enter_subsection("Rigid bodies");
+      prm.declare_entry("Number of bodies",
+                        "0",
+                        dealii::Patterns::Integer(0),
+                        "");
+      prm.leave_subsection();
+      prm.parse_input(file, "", /*skip_undefined=*/true);
+      SceneShape shape;
+      shape.dim = prm.get_integer("Dimension");
+      prm.enter_subsection("Rigid bodies");
+      shape.n_rigid_bodies = prm.get_integer("Number of bodies");
+      prm.leave_subsection();
+      shape.n_solids = prm.get_integer("Number of solids");
+      return shape;
+    }
+
+    // Every parameter of a dim-dimensional scene with its documentation,
+    // as deal.II writes a parameter file: the defaults, or with @p file the
+    // values that scene sets (deal.II notes the default beside each).
+    template <int dim>
+    void
+    print_parameters(std::ostream      &out,
+                     const bool         root,
+                     const std::string &file           = "",
+                     const unsigned int n_rigid_bodies = 1,
+                     const unsigned int n_solids       = 1)
+    {
+      dealii::ParameterHandler prm;
+      Simulator<dim>::declare_parameters(prm, n_rigid_bodies, n_solids);
+      if (!file.empty())
+        prm.parse_input(file);
+      if (root)
+        {
+          out << "# fdas: every parameter of a " << dim
+              << "D scene with its documentation"
+              << (file.empty() ? " and default" : " and its value in " + file)
+              << ".\n"
+                 "# Plugin names come from the registries; each plugin has its "
+                 "own\n"
+                 "# subsection named after it. This listing is a valid .prm "
+                 "file.\n";
+          prm.print_parameters(out, dealii::ParameterHandler::PRM);
+        }
+    }
+
     template <int dim>
     void
     run_scene(const std::string &file,
@@ -154,7 +187,10 @@ namespace fdas
   {
     const bool root =
       dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-    if (args.size() != 1 || args[0] == "--help" || args[0] == "-h")
+    const bool print_request =
+      args.size() == 2 && args[0] == "--print-parameters";
+    if ((args.size() != 1 && !print_request) || args[0] == "--help" ||
+        args[0] == "-h")
       {
         if (root)
           print_help(args.size() == 1 ? out : err);
@@ -165,49 +201,33 @@ namespace fdas
       {
         if (arg == "--print-parameters")
           {
-            dealii::ParameterHandler prm;
-            Simulator<2>::declare_parameters(prm);
-            std::stringstream json;
-            prm.print_parameters(json, dealii::ParameterHandler::JSON);
-            boost::property_tree::ptree tree;
-            boost::property_tree::read_json(json, tree);
-            if (root)
+            // The defaults of a dimension (2 unless given), or a scene's
+            // values with the defaults of its dimension.
+            const std::string what = args.size() == 2 ? args[1] : "2";
+            if (what == "2" || what == "3")
               {
-                out
-                  << "# fdas: every parameter with its documentation, pattern and default.\n"
-                     "# Plugin names come from the registries; each plugin has its own\n"
-                     "# subsection named after it. This listing is a valid .prm file.\n\n";
-                print_tree(tree, out, "");
+                if (what == "2")
+                  print_parameters<2>(out, root);
+                else
+                  print_parameters<3>(out, root);
+                return 0;
               }
+            check_parameter_file(what);
+            const SceneShape shape = read_scene_shape(what);
+            if (shape.dim == 2)
+              print_parameters<2>(
+                out, root, what, shape.n_rigid_bodies, shape.n_solids);
+            else
+              print_parameters<3>(
+                out, root, what, shape.n_rigid_bodies, shape.n_solids);
             return 0;
           }
         check_parameter_file(arg);
-        // First pass reads only the dimension and how many rigid-body and
-        // solid subsections to declare; the second checks everything.
-        dealii::ParameterHandler dim_prm;
-        dim_prm.declare_entry("Dimension",
-                              "2",
-                              dealii::Patterns::Integer(2, 3),
-                              "");
-        dim_prm.declare_entry("Number of solids",
-                              "1",
-                              dealii::Patterns::Integer(1),
-                              "");
-        dim_prm.enter_subsection("Rigid bodies");
-        dim_prm.declare_entry("Number of bodies",
-                              "0",
-                              dealii::Patterns::Integer(0),
-                              "");
-        dim_prm.leave_subsection();
-        dim_prm.parse_input(arg, "", /*skip_undefined=*/true);
-        dim_prm.enter_subsection("Rigid bodies");
-        const unsigned int n_rigid = dim_prm.get_integer("Number of bodies");
-        dim_prm.leave_subsection();
-        const unsigned int n_solids = dim_prm.get_integer("Number of solids");
-        if (dim_prm.get_integer("Dimension") == 2)
-          run_scene<2>(arg, n_rigid, n_solids);
+        const SceneShape shape = read_scene_shape(arg);
+        if (shape.dim == 2)
+          run_scene<2>(arg, shape.n_rigid_bodies, shape.n_solids);
         else
-          run_scene<3>(arg, n_rigid, n_solids);
+          run_scene<3>(arg, shape.n_rigid_bodies, shape.n_solids);
       }
     catch (const InputError &e)
       {
