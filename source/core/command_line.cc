@@ -55,6 +55,14 @@ namespace fdas
             out += "; rigid bodies 'Body 1' ... 'Body N' need 'Rigid "
                    "bodies/Number of bodies = N'";
         }
+      // A scene has one time step; no subsection declares one.
+      if (out.find("No entry with name <Time step>") != std::string::npos)
+        {
+          if (!out.empty() && out.back() == '.')
+            out.pop_back();
+          out += "; a scene's only time step is the top-level 'Time step' "
+                 "(also the fluid's): move it there";
+        }
       return out;
     }
 
