@@ -250,8 +250,8 @@ main(int argc, char **argv)
          {std::make_tuple("fixed", "Direction", "set Direction = 1, 0"),
           std::make_tuple("azimuthal", "Axis point", "set Axis point = 0, 0")})
       {
-        const std::string m = expect_exception<ExceptionBase>(
-          [&] { make_plugin<DirectionField<3>>(name, setting); });
+        const std::string m = one_line(expect_exception<ExceptionBase>(
+          [&] { make_plugin<DirectionField<3>>(name, setting); }));
         check(m.find(std::string("entry named ") + entry) !=
                   std::string::npos &&
                 m.find("of length 3...3") != std::string::npos,

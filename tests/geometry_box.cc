@@ -100,14 +100,14 @@ main(int argc, char **argv)
     deallog << "input errors" << std::endl;
     // The pattern holds exactly dim numbers: a wrong count is refused while
     // the file is read, naming the entry.
-    const std::string m1 = expect_exception<ExceptionBase>(
-      [] { make_plugin<Interface<2>>("box", "set Origin = 0, 0, 0"); });
+    const std::string m1 = one_line(expect_exception<ExceptionBase>(
+      [] { make_plugin<Interface<2>>("box", "set Origin = 0, 0, 0"); }));
     check(m1.find("entry named Origin") != std::string::npos &&
             m1.find("of length 2...2") != std::string::npos,
           "three origin values in 2D: refused by the pattern (2 numbers)",
           m1);
-    const std::string m2 = expect_exception<ExceptionBase>(
-      [] { make_plugin<Interface<3>>("box", "set Origin = 0, 0"); });
+    const std::string m2 = one_line(expect_exception<ExceptionBase>(
+      [] { make_plugin<Interface<3>>("box", "set Origin = 0, 0"); }));
     check(m2.find("entry named Origin") != std::string::npos &&
             m2.find("of length 3...3") != std::string::npos,
           "two origin values in 3D: refused by the pattern (3 numbers)",

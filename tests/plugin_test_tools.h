@@ -85,6 +85,18 @@ expect_exception(F &&f)
   return "NO EXCEPTION";
 }
 
+/// @p text with every run of white space (deal.II's messages wrap lines)
+/// replaced by one blank.
+inline std::string
+one_line(const std::string &text)
+{
+  std::istringstream in(text);
+  std::string        word, joined;
+  while (in >> word)
+    joined += (joined.empty() ? "" : " ") + word;
+  return joined;
+}
+
 /// A number with 6 significant digits (robust against round-off).
 inline std::string
 fmt(const double x, const int digits = 6)
