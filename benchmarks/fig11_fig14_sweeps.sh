@@ -10,9 +10,10 @@
 #   Re 10, 100, 1000; grid h = 1/20 (50 x 60 x 50; the scene's is 1/40, the
 #   paper gives none), bell mesh 3 refinements x 2 layers (the scene's 4 x 3),
 #   1 period per point (the paper: "steady state at late times").
-# Both run one point at a time, one thread, about 1 CPU hour in all on this
-# machine. FDAS_BINARY selects the fdas binary (default build/fdas); WORKDIR
-# the run directory (default build/sweeps). Resumable: rerun to finish or
+# Both run one point at a time, one thread: 2300 time steps for the plate's
+# 5 points, 4000 for the bell's 9 (measured 2026-12-22). FDAS_BINARY selects
+# the fdas binary (default build/fdas); WORKDIR the run directory (default
+# build/sweeps). Resumable: rerun to finish or
 # re-collect (finished points are kept); benchmarks/swimming_sweeps_3d_doc.py
 # then writes the phase diagram and doc/swimming_sweeps_3d.md.
 set -e

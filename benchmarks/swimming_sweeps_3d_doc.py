@@ -229,11 +229,16 @@ def bell_findings(B):
                      "yes" if low[2]["U"] < 0.2 * fast[2]["U"] else "no"))
     back = [p for p in pts if p[2]["U"] < 0]
     R.append("| Fig. 14a, b: slow bells move forward or backward (both occur) | "
-             "backward (<U> < 0): %s | %s |" % (
+             "backward in the mean (<U> < 0): %s; within the period backward "
+             "during %.0f %% (alpha %g, Re %g) to %.0f %% (alpha %g, Re %g) of it "
+             "| %s |" % ((
                  ", ".join("alpha %g, Re %g (%.4f)" % (p[0], p[1], p[2]["U"])
-                           for p in back) or "none",
+                           for p in back) or "none",) + tuple(
+                 x for q in (min(pts, key=lambda p: p[2]["backward"]),
+                             max(pts, key=lambda p: p[2]["backward"]))
+                 for x in (100 * q[2]["backward"], q[0], q[1])) + (
                  "yes" if back and len(back) < len(pts) else
-                 "no (no backward point on this grid)" if not back else "no"))
+                 "no (no backward point on this grid)" if not back else "no",)))
     for re in sorted(B):
         rows = sorted(B[re], key=lambda r: r["value"])
         U = [r["U"] for r in rows]
@@ -367,7 +372,9 @@ def main():
          "`benchmarks/fig11_fig14_sweeps.sh` (`benchmarks/swimming_sweep.py` queues, "
          "one run at a time, one thread; each CSV's first line records the scene, "
          "overrides, commit and machine). Values of the last complete period, as in "
-         "doc/swimming_sweeps.md: <U> (displacement along the swimming direction / T), "
+         "doc/swimming_sweeps.md: <U> (displacement over the period / T: for the plate "
+         "along the period's own direction, so never negative; for the bell along +y, "
+         "its axis towards the apex, so negative for a bell moving backwards), "
          "<E> (mean strain energy), P = E_f / T (mean power into the fluid, Eq. 20), "
          "eta = E_k / (E_f + E_k) (Eq. 21), C_d, C_w (A = L W for the plate, pi R1 R3 "
          "for the bell); *backward* = fraction of that period with swim_U < 0.", "",
