@@ -7,6 +7,7 @@
 #include <fdas/postprocess/interface.h>
 #include <fdas/postprocess/vtk_xml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -62,6 +63,15 @@ namespace fdas
           "velocity gradient (second-order differences of the face values), 0 "
           "where its eigenvalues are real.");
         prm.declare_entry(
+          "Slice fields",
+          "",
+          dealii::Patterns::Anything(),
+          "The fields of the slice ('Slice normal'), from the list of "
+          "'Fields' (e.g. 'vorticity' on the slice for sections of omega_z "
+          "while the full grid carries only 'vorticity magnitude, lambda ci' "
+          "for the vortex cores: a quarter of the size per 3D snapshot). "
+          "Empty: those of 'Fields'.");
+        prm.declare_entry(
           "Output interval",
           "0",
           dealii::Patterns::Double(0),
@@ -106,14 +116,25 @@ namespace fdas
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        for (const auto &f :
-             dealii::Utilities::split_string_list(prm.get("Fields")))
+        grid_fields  = dealii::Utilities::split_string_list(prm.get("Fields"));
+        slice_fields = grid_fields;
+        if (!dealii::Utilities::trim(prm.get("Slice fields")).empty())
           {
-            write_velocity |= (f == "velocity");
-            write_pressure |= (f == "pressure");
-            write_vorticity |= (f == "vorticity");
-            write_vorticity_magnitude |= (f == "vorticity magnitude");
-            write_lambda_ci |= (f == "lambda ci");
+            slice_fields =
+              dealii::Utilities::split_string_list(prm.get("Slice fields"));
+            for (const auto &f : slice_fields)
+              if (f != "velocity" && f != "pressure" && f != "vorticity" &&
+                  f != "vorticity magnitude" && f != "lambda ci")
+                throw InputError(
+                  "Postprocess/fluid visualization/Slice fields",
+                  "'" + f +
+                    "' is no field; choose from velocity, pressure, "
+                    "vorticity, vorticity magnitude, lambda ci");
+            if (prm.get("Slice normal") == "none")
+              throw InputError(
+                "Postprocess/fluid visualization/Slice fields",
+                "is given but 'Slice normal' is none: set a slice or leave "
+                "'Slice fields' empty");
           }
         interval        = prm.get_double("Output interval");
         write_markers   = prm.get_bool("Write markers");
@@ -252,7 +273,7 @@ namespace fdas
                 VtkXml::write_data_array(out, format, "", 0, x);
               }
             out << "</Coordinates>\n<CellData>\n";
-            write_cell_data(fluid, lo, hi, out);
+            write_cell_data(fluid, lo, hi, flat_axis >= 0, out);
             out << "</CellData>\n</Piece>\n</RectilinearGrid>\n</VTKFile>\n";
           }
         // Piece extents of all ranks for the .pvtr (the last entry: whether
@@ -291,7 +312,7 @@ namespace fdas
         for (unsigned int d = 0; d < 3; ++d)
           out << "<PDataArray type=\"Float64\"/>\n";
         out << "</PCoordinates>\n<PCellData>\n";
-        for (const Field &f : fields())
+        for (const Field &f : fields(flat_axis >= 0))
           {
             out << "<PDataArray type=\"Float64\" Name=\"" << f.name << '"';
             if (f.n_components > 1)
@@ -336,20 +357,24 @@ namespace fdas
         unsigned int n_components;
       };
 
-      /// The fields written, in order.
+      /// The fields written on the full grid or on the @p slice, in order.
       std::vector<Field>
-      fields() const
+      fields(const bool slice) const
       {
+        const auto &names = slice ? slice_fields : grid_fields;
+        const auto  has   = [&names](const char *n) {
+          return std::find(names.begin(), names.end(), n) != names.end();
+        };
         std::vector<Field> f;
-        if (write_velocity)
+        if (has("velocity"))
           f.push_back({Kind::velocity, "velocity", 3});
-        if (write_pressure)
+        if (has("pressure"))
           f.push_back({Kind::pressure, "pressure", 1});
-        if (write_vorticity)
+        if (has("vorticity"))
           f.push_back({Kind::vorticity, "vorticity", dim == 2 ? 1 : 3});
-        if (write_vorticity_magnitude)
+        if (has("vorticity magnitude"))
           f.push_back({Kind::vorticity_magnitude, "vorticity_magnitude", 1});
-        if (write_lambda_ci)
+        if (has("lambda ci"))
           f.push_back({Kind::lambda_ci, "lambda_ci", 1});
         return f;
       }
@@ -359,11 +384,12 @@ namespace fdas
       write_cell_data(const Fluid::NavierStokesSolver<dim> &fluid,
                       const std::array<int, dim>           &lo,
                       const std::array<int, dim>           &hi,
+                      const bool                            slice,
                       std::ostream                         &out) const
       {
         constexpr unsigned int nw = (dim == 2 ? 1 : 3);
         std::vector<double>    v;
-        for (const Field &f : fields())
+        for (const Field &f : fields(slice))
           {
             v.clear();
             for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
@@ -491,11 +517,9 @@ namespace fdas
         out << "</Collection>\n</VTKFile>\n";
       }
 
-      bool write_velocity = false, write_pressure = false,
-           write_vorticity = false, write_vorticity_magnitude = false,
-           write_lambda_ci = false, write_markers = true,
-           write_full_grid  = true;
-      VtkXml::Format format = VtkXml::Format::binary;
+      std::vector<std::string> grid_fields, slice_fields;
+      bool                     write_markers = true, write_full_grid = true;
+      VtkXml::Format           format = VtkXml::Format::binary;
       // Slice: the axis (-1: none), the position and the layer of cells.
       int                                         slice_axis     = -1;
       double                                      slice_position = 0;

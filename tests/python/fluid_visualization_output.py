@@ -12,7 +12,8 @@ scripts/fdas_output.py:
   that contains `Slice position`, with the values of that layer of the full
   grid, bit for bit; on 2 ranks too (z: the layer lies in one rank's slab;
   x: every rank writes its part of the plane);
-- `Write full grid = false` writes the slice series only.
+- `Write full grid = false` writes the slice series only;
+- `Slice fields` gives the slice its own fields.
 Usage: fluid_visualization_output.py FDAS_BINARY WORKDIR
 """
 import glob
@@ -130,6 +131,27 @@ check(not os.path.exists(os.path.join(two_x, "fluid.pvd")) and
       all(np.array_equal(s3[f][:, :, 0], b2[f][:, :, i]) for f in FIELDS),
       "2 ranks, slice x = 1 only: no fluid.pvd, two pieces assembling layer %d "
       "of the grid" % i)
+
+# `Slice fields`: the slice carries its own list (omega on the plane, only the
+# vortex cores on the grid).
+own = run("slice-fields", Fields="lambda ci", Slice_fields="vorticity",
+          Slice_normal="z", Slice_position="3.0")
+
+
+def arrays(directory, series):
+    _, path = pick(read_pvd(directory, series), "last")
+    piece = glob.glob(path.replace(".pvtr", ".*.vtr"))[0]
+    text = open(piece, errors="replace").read()
+    return sorted(set(n.split('"')[0] for n in text.split('Name="')[1:]) & set(FIELDS))
+
+
+_, own_slice = pick(read_pvd(own, "fluid-slice.pvd"), "last")
+own_vorticity = read_rectilinear(own_slice, "vorticity")[3]
+check(arrays(own, "fluid.pvd") == ["lambda_ci"] and
+      arrays(own, "fluid-slice.pvd") == ["vorticity"] and
+      np.array_equal(own_vorticity[0], b["vorticity"][k]),
+      "'Slice fields = vorticity' with 'Fields = lambda ci': the grid has "
+      "lambda_ci only, the slice vorticity only, the grid's layer bit for bit")
 
 print("fluid_visualization_output: %s" % ("all checks passed" if not failed else
                                           "%d check(s) failed" % len(failed)))
