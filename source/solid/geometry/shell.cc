@@ -20,9 +20,9 @@ namespace fdas
       using namespace dealii;
       prm.declare_entry("Center",
                         zero_list(dim),
-                        Patterns::List(Patterns::Double(), 2, 3),
-                        "Centre of the ring (2D) or shell (3D); the first dim "
-                        "values are used.");
+                        list_of_doubles(dim),
+                        "Centre of the ring (2D) or shell (3D): dim "
+                        "comma-separated values.");
       prm.declare_entry("Inner radius",
                         "0.5",
                         Patterns::Double(0),
@@ -48,7 +48,7 @@ namespace fdas
     void
     Shell<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      center        = get_point<dim>(prm, "Center", shell_path + "Center");
+      center        = get_point<dim>(prm, "Center");
       inner_radius  = prm.get_double("Inner radius");
       outer_radius  = prm.get_double("Outer radius");
       n_cells       = prm.get_integer("Cells around");
