@@ -389,8 +389,10 @@ def main():
          "prm/paper/fig12_jellyfish_bell.prm (T 2, G 100, delta 0.21) | 50 x 60 x 50 "
          "(h = 1/20) | 3 refinements x 2 layers (the scene's: 4 x 3 at h = 1/40) | "
          "1 (t = 2) | not given; \"time-averaged steady-state\" <U> |", "",
-         "Both are coarser than the paper's, and no point was run at the paper's "
-         "resolution (the cost is in the reading below).", ""]
+         "Both are coarser than the paper's. One plate point (delta = 0.5, 2 "
+         "periods) ran at the paper's resolution: its speed is 2.3 to 4.6 times the "
+         "coarse sweep's (the reading below); no bell point did (its cost is below).",
+         ""]
     if D:
         L += ["![Fig. 11](swimming_sweeps_3d_plate.png)", ""]
     if B:
