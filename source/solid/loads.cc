@@ -244,18 +244,21 @@ namespace fdas
     {
       if (pressures.empty() || !cell->at_boundary())
         return;
-      using AD                 = Sacado::Fad::DFad<double>;
-      const auto           &fe = cell->get_fe();
-      const unsigned int    n  = fe.n_dofs_per_cell();
-      const QGauss<dim - 1> face_quadrature(2);
-      // Built per call: only cells on a loaded face get here.
-      FEFaceValues<dim> fe_face(mapping,
-                                fe,
-                                face_quadrature,
-                                update_values | update_gradients |
-                                  update_normal_vectors |
-                                  update_quadrature_points | update_JxW_values);
-      std::vector<AD>   u(n);
+      using AD              = Sacado::Fad::DFad<double>;
+      const auto        &fe = cell->get_fe();
+      const unsigned int n  = fe.n_dofs_per_cell();
+      // Built once: the solid's mapping and element do not change.
+      if (!face_values)
+        face_values =
+          std::make_unique<FEFaceValues<dim>>(mapping,
+                                              fe,
+                                              QGauss<dim - 1>(2),
+                                              update_values | update_gradients |
+                                                update_normal_vectors |
+                                                update_quadrature_points |
+                                                update_JxW_values);
+      FEFaceValues<dim> &fe_face = *face_values;
+      std::vector<AD>    u(n);
       for (unsigned int j = 0; j < n; ++j)
         u[j] = want_tangent ? AD(n, j, local_u(j)) : AD(local_u(j));
       for (const auto f : cell->face_indices())

@@ -5,6 +5,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/full_matrix.h>
@@ -99,6 +100,8 @@ namespace fdas
       std::map<dealii::types::boundary_id,
                std::unique_ptr<dealii::FunctionParser<dim>>>
         tractions, pressures;
+      /// The face values of the pressure faces, made at the first use.
+      mutable std::unique_ptr<dealii::FEFaceValues<dim>> face_values;
     };
   } // namespace Solid
 } // namespace fdas
