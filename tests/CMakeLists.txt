@@ -82,3 +82,14 @@ add_test(NAME output_directory_policy
 # doc/bad_input.md must list the bad-input cases the tests check.
 add_test(NAME bad_input_doc_current
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/bad_input_table.py --check)
+
+# Checkpoint and restart: SIGTERM at a step, --resume, bit-identical to the run
+# that was not stopped (solid, fluid, coupled); SIGKILL inside a checkpoint; a
+# changed scene or rank count refused. On 1 and on 2 ranks.
+add_test(NAME checkpoint_restart
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/checkpoint_restart.py
+          $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/checkpoint-restart-work 1)
+add_test(NAME checkpoint_restart.mpirun=2
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/checkpoint_restart.py
+          $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/checkpoint-restart-mpirun2-work 2)
+set_tests_properties(checkpoint_restart.mpirun=2 PROPERTIES PROCESSORS 2)

@@ -3,6 +3,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <fdas/core/checkpoint.h>
 #include <fdas/core/command_line.h>
 #include <fdas/core/input_error.h>
 #include <fdas/core/simulator.h>
@@ -28,11 +29,20 @@ namespace fdas
            "                              3D scene with its default and documentation\n"
            "  fdas --print-parameters FILE.prm\n"
            "                              the same with the values FILE.prm sets\n"
+           "  fdas --resume DIR [SCENE.prm]\n"
+           "                              continue the run whose output directory is\n"
+           "                              DIR from its checkpoint (DIR/checkpoint), with\n"
+           "                              the scene saved there or SCENE.prm, which may\n"
+           "                              differ only in End time, Output/Verbosity,\n"
+           "                              Output/Terminal interval, Fluid/Threads and\n"
+           "                              Checkpoint/* (doc/restart.md)\n"
            "  fdas --help                 this text\n\n"
            "Scenes ship in prm/ (quickstart.prm, paper/, benchmarks/); the dimension\n"
            "is the scene's parameter 'Dimension'. Output goes to 'Output/Directory'\n"
            "(statistics.txt, solid.pvd for ParaView). Exit codes: 0 success, 1 input\n"
-           "error, 2 numerical failure, 3 other error, 4 benchmark check failed.\n";
+           "error, 2 numerical failure, 3 other error, 4 benchmark check failed,\n"
+           "128 + N stopped by signal N (SIGTERM 143, SIGINT 130) after writing a\n"
+           "checkpoint.\n";
     }
 
     // deal.II's exception text carries the library's file and line; keep the
@@ -174,17 +184,68 @@ namespace fdas
         }
     }
 
+    // A new run, or with @p checkpoint the continuation of the run in
+    // @p directory: the scene @p file must then be the checkpoint's
+    // (parameters.prm there, or the user's file, checked against it).
     template <int dim>
     void
     run_scene(const std::string &file,
               const unsigned int n_rigid_bodies,
-              const unsigned int n_solids)
+              const unsigned int n_solids,
+              const std::string &directory  = "",
+              const std::string &checkpoint = "")
     {
       dealii::ParameterHandler prm;
       Simulator<dim>::declare_parameters(prm, n_rigid_bodies, n_solids);
       prm.parse_input(file);
+      if (!checkpoint.empty())
+        {
+          prm.enter_subsection("Output");
+          prm.set("Directory", directory);
+          prm.leave_subsection();
+          std::ostringstream current;
+          prm.print_parameters(current, dealii::ParameterHandler::ShortPRM);
+          Checkpoint::check_scene(Checkpoint::read_file(checkpoint,
+                                                        "parameters.prm"),
+                                  current.str());
+          // The same transforms as the interrupted run (FFTW_MEASURE).
+          Checkpoint::import_fftw_wisdom(MPI_COMM_WORLD, checkpoint);
+        }
       Simulator<dim> simulator(MPI_COMM_WORLD, prm);
+      if (!checkpoint.empty())
+        simulator.resume_from(checkpoint);
       simulator.run();
+    }
+
+    // fdas --resume DIR [SCENE.prm]
+    void
+    resume_run(const std::vector<std::string> &args)
+    {
+      const std::string &directory = args[1];
+      if (!std::filesystem::is_directory(directory))
+        throw InputError("--resume",
+                         "'" + directory +
+                           "' is not a directory; give the output directory "
+                           "('Output/Directory') of the run to continue");
+      const std::string checkpoint = Checkpoint::find(directory);
+      if (checkpoint.empty())
+        throw InputError(
+          "--resume",
+          "there is no checkpoint in '" + directory + "' (no " +
+            Checkpoint::current_name +
+            "/ with state.bin and parameters.prm); a run writes one every "
+            "'Checkpoint/Interval' steps and when stopped by SIGTERM or SIGINT");
+      const std::string file =
+        args.size() == 3 ? args[2] : checkpoint + "/parameters.prm";
+      if (args.size() == 3)
+        check_parameter_file(file);
+      const SceneShape shape = read_scene_shape(file);
+      if (shape.dim == 2)
+        run_scene<2>(
+          file, shape.n_rigid_bodies, shape.n_solids, directory, checkpoint);
+      else
+        run_scene<3>(
+          file, shape.n_rigid_bodies, shape.n_solids, directory, checkpoint);
     }
   } // namespace
 
@@ -197,8 +258,10 @@ namespace fdas
       dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
     const bool print_request =
       args.size() == 2 && args[0] == "--print-parameters";
-    if ((args.size() != 1 && !print_request) || args[0] == "--help" ||
-        args[0] == "-h")
+    const bool resume_request =
+      (args.size() == 2 || args.size() == 3) && args[0] == "--resume";
+    if ((args.size() != 1 && !print_request && !resume_request) ||
+        args[0] == "--help" || args[0] == "-h")
       {
         if (root)
           print_help(args.size() == 1 ? out : err);
@@ -230,6 +293,15 @@ namespace fdas
                 out, root, what, shape.n_rigid_bodies, shape.n_solids);
             return 0;
           }
+        if (resume_request)
+          {
+            resume_run(args);
+            return 0;
+          }
+        if (arg == "--resume")
+          throw InputError("--resume",
+                           "needs the output directory of the run to "
+                           "continue: fdas --resume DIR [SCENE.prm]");
         check_parameter_file(arg);
         const SceneShape shape = read_scene_shape(arg);
         if (shape.dim == 2)
@@ -248,6 +320,12 @@ namespace fdas
         if (root)
           err << "fdas: " << e.what() << std::endl;
         return 2;
+      }
+    catch (const Interrupted &e)
+      {
+        if (root)
+          err << "fdas: " << e.what() << std::endl;
+        return 128 + e.signal();
       }
     catch (const CheckFailed &e)
       {

@@ -67,6 +67,32 @@ namespace fdas
   }
 
 
+  std::string
+  OutputManifest::resume(const std::string &dir)
+  {
+    namespace fs = std::filesystem;
+    directory    = dir;
+    started      = true;
+    std::error_code error;
+    before.clear();
+    listed.clear();
+    {
+      std::ifstream in(fs::path(directory) / file_name);
+      std::string   name;
+      while (std::getline(in, name))
+        if (plain_name(name) && name != file_name)
+          listed.insert(name);
+    }
+    for (const auto &e : fs::directory_iterator(directory, error))
+      if (e.is_regular_file(error) && e.path().filename() != file_name &&
+          !listed.count(e.path().filename().string()))
+        before[e.path().filename().string()] = e.last_write_time(error);
+    directory_time = fs::last_write_time(directory, error);
+    return "resumed run: continues the list " + std::string(file_name) +
+           " of " + std::to_string(listed.size()) + " file(s)";
+  }
+
+
   void
   OutputManifest::update()
   {

@@ -2,6 +2,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
+#include <fdas/core/checkpoint.h>
 #include <fdas/core/input_error.h>
 #include <fdas/core/memory_estimate.h>
 #include <fdas/core/parsed_function.h>
@@ -9,6 +10,8 @@
 #include <fdas/solid/diagnostics.h>
 
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -17,6 +20,40 @@
 namespace fdas
 {
   using namespace dealii;
+
+  namespace
+  {
+    // The signal that asked the run to stop (0: none).
+    volatile std::sig_atomic_t stop_signal = 0;
+
+    void
+    request_stop(int signal)
+    {
+      stop_signal = signal;
+    }
+
+    // SIGTERM and SIGINT set stop_signal while a time loop runs; the
+    // handlers in place before come back afterwards.
+    class StopSignals
+    {
+    public:
+      StopSignals()
+        : old_term(std::signal(SIGTERM, request_stop))
+        , old_int(std::signal(SIGINT, request_stop))
+      {
+        stop_signal = 0;
+      }
+      ~StopSignals()
+      {
+        std::signal(SIGTERM, old_term);
+        std::signal(SIGINT, old_int);
+      }
+
+    private:
+      void (*old_term)(int);
+      void (*old_int)(int);
+    };
+  } // namespace
 
   template <int dim>
   std::string
@@ -107,6 +144,26 @@ namespace fdas
                       "10",
                       Patterns::Integer(1),
                       "Print a progress line every N steps.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Checkpoint");
+    prm.declare_entry(
+      "Interval",
+      "0",
+      Patterns::Integer(0),
+      "Write a checkpoint (OUTPUT/checkpoint) every N steps; 0: none on a "
+      "schedule. SIGTERM or SIGINT always ends the step, writes one and stops; "
+      "'fdas --resume OUTPUT' continues the run (doc/restart.md).");
+    prm.declare_entry("Wall-clock interval",
+                      "0",
+                      Patterns::Double(0),
+                      "Also write one when this many minutes of wall-clock "
+                      "time have passed since the last (0: never).");
+    prm.declare_entry("At end",
+                      "false",
+                      Patterns::Bool(),
+                      "Write one after the last step (a run that a larger "
+                      "'End time' can extend with --resume).");
     prm.leave_subsection();
 
     for (unsigned int i = 0; i < std::max(n_solids, 1u); ++i)
@@ -237,6 +294,17 @@ namespace fdas
                        "'output' is reserved by the deal.II test driver; "
                        "choose another name");
     pcout.set_condition(!quiet && Utilities::MPI::this_mpi_process(comm) == 0);
+
+    prm.enter_subsection("Checkpoint");
+    checkpoint_interval = prm.get_integer("Interval");
+    checkpoint_minutes  = prm.get_double("Wall-clock interval");
+    checkpoint_at_end   = prm.get_bool("At end");
+    prm.leave_subsection();
+    {
+      std::ostringstream text;
+      prm.print_parameters(text, ParameterHandler::ShortPRM);
+      scene_parameters = text.str();
+    }
 
     const bool want_solid = prm.get_bool("Enable solid");
     const bool want_fluid = prm.get_bool("Enable fluid");
@@ -518,8 +586,22 @@ namespace fdas
   Simulator<dim>::run()
   {
     setup();
-    print_header();
-    postprocess();
+    if (resume_directory.empty())
+      {
+        print_header();
+        postprocess();
+      }
+    else
+      {
+        load_checkpoint();
+        print_header();
+        pcout << "resumed from " << resume_directory << " at step "
+              << current_step << ", t = " << current_time << "\n"
+              << std::endl;
+      }
+    // SIGTERM and SIGINT end the step in progress, which then writes a
+    // checkpoint (checkpoint_if_due()).
+    const StopSignals signals;
     while (!last_step)
       {
         ++current_step;
@@ -530,8 +612,115 @@ namespace fdas
         if (fluid_solver)
           multiplier_sub_problem(dt);
         end_step(dt);
+        checkpoint_if_due();
       }
     finish();
+  }
+
+
+  template <int dim>
+  void
+  Simulator<dim>::resume_from(const std::string &checkpoint_dir)
+  {
+    resume_directory = checkpoint_dir;
+  }
+
+
+  template <int dim>
+  void
+  Simulator<dim>::checkpoint_if_due()
+  {
+    // A test delivers the signal at a given step (doc/restart.md).
+    static const char *test_step = std::getenv("FDAS_TEST_SIGNAL_AT_STEP");
+    if (test_step && std::to_string(current_step) == test_step)
+      std::raise(SIGTERM);
+    // Every rank takes the same decision (a signal may reach one rank only).
+    int flags[2] = {int(stop_signal),
+                    checkpoint_minutes > 0 &&
+                      wall_clock.wall_time() - last_checkpoint_wall >=
+                        60 * checkpoint_minutes};
+    MPI_Allreduce(MPI_IN_PLACE, flags, 2, MPI_INT, MPI_MAX, mpi_communicator);
+    const bool due =
+      flags[0] != 0 || flags[1] != 0 ||
+      (checkpoint_interval > 0 && current_step % checkpoint_interval == 0) ||
+      (last_step && checkpoint_at_end);
+    if (!due)
+      return;
+    {
+      TimerOutput::Scope t(timer, "checkpoint");
+      write_checkpoint();
+    }
+    if (flags[0] != 0)
+      {
+        const int          signal = flags[0];
+        std::ostringstream s;
+        s << "stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
+          << " after step " << current_step << " (t = " << current_time
+          << "); checkpoint in " << output_dir << '/'
+          << Checkpoint::current_name << "; continue with: fdas --resume "
+          << output_dir;
+        throw Interrupted(signal, s.str());
+      }
+  }
+
+
+  template <int dim>
+  void
+  Simulator<dim>::write_checkpoint()
+  {
+    std::ostringstream state;
+    {
+      OutputArchive                   ar(state);
+      ar &current_step &current_time &step_size;
+      for (const auto &solid : solid_bodies)
+        solid->save_checkpoint(ar);
+      if (fluid_solver)
+        fluid_solver->save_checkpoint(ar);
+      for (const auto &b : bodies)
+        b->save_checkpoint(ar);
+      ar &statistics;
+      for (const auto &p : postprocessors)
+        p->save_checkpoint(ar);
+    }
+    std::ostringstream info;
+    info << std::setprecision(17) << "step " << current_step << "\ntime "
+         << current_time << "\nranks "
+         << Utilities::MPI::n_mpi_processes(mpi_communicator) << '\n';
+    Checkpoint::write(mpi_communicator,
+                      output_dir,
+                      state.str(),
+                      {{"parameters.prm", scene_parameters},
+                       {"info.txt", info.str()}},
+                      ++n_checkpoints);
+    last_checkpoint_wall = wall_clock.wall_time();
+  }
+
+
+  template <int dim>
+  void
+  Simulator<dim>::load_checkpoint()
+  {
+    TimerOutput::Scope t(timer, "checkpoint");
+    std::istringstream state(
+      Checkpoint::read_state(mpi_communicator, resume_directory));
+    InputArchive                    ar(state);
+    ar &current_step &current_time &step_size;
+    for (auto &solid : solid_bodies)
+      solid->load_checkpoint(ar);
+    if (fluid_solver)
+      fluid_solver->load_checkpoint(ar);
+    for (auto &b : bodies)
+      b->load_checkpoint(ar);
+    ar &statistics;
+    for (auto &p : postprocessors)
+      p->load_checkpoint(*this, ar);
+    // The statistics file gets exactly the checkpoint's rows.
+    if (is_root())
+      statistics.append(output_dir + "/statistics.txt");
+    if (fluid_solver)
+      last_step = current_time >= end_time - 1e-9 * std::max(dt, 1e-300);
+    else
+      last_step = (current_step >= n_fixed_steps);
   }
 
 
@@ -583,11 +772,18 @@ namespace fdas
     problem = Utilities::MPI::broadcast(mpi_communicator, problem, 0);
     if (!problem.empty())
       throw InputError("Output/Directory", problem);
-    // Files an earlier run wrote here go before this one writes any.
+    // Files an earlier run wrote here go before this one writes any; a
+    // resumed run continues the list of the run it continues.
     if (is_root())
       {
-        manifest         = std::make_unique<OutputManifest>();
-        manifest_summary = manifest->start(output_dir);
+        manifest = std::make_unique<OutputManifest>();
+        if (resume_directory.empty())
+          {
+            Checkpoint::remove_all(output_dir);
+            manifest_summary = manifest->start(output_dir);
+          }
+        else
+          manifest_summary = manifest->resume(output_dir);
       }
     current_step = 0;
     if (fluid_solver)

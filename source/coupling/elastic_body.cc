@@ -375,6 +375,24 @@ namespace fdas
     }
 
 
+    template <int dim>
+    void
+    ElasticBody<dim>::save_checkpoint(OutputArchive &ar) const
+    {
+      ImmersedBody<dim>::save_checkpoint(ar);
+      ar &center;
+    }
+
+
+    template <int dim>
+    void
+    ElasticBody<dim>::load_checkpoint(InputArchive &ar)
+    {
+      ImmersedBody<dim>::load_checkpoint(ar);
+      ar &center;
+    }
+
+
     template class ElasticBody<2>;
     template class ElasticBody<3>;
   } // namespace Coupling

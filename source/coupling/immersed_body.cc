@@ -393,6 +393,37 @@ namespace fdas
     }
 
 
+    template <int dim>
+    void
+    ImmersedBody<dim>::save_checkpoint(OutputArchive &ar) const
+    {
+      ar &X &JxW;
+      for (const auto &l : lambda)
+        ar &l;
+      ar &n_global_markers &the_force &the_torque &momentum_old &angular_old
+        &have_momentum &last_slip;
+    }
+
+
+    template <int dim>
+    void
+    ImmersedBody<dim>::load_checkpoint(InputArchive &ar)
+    {
+      const std::size_t n = X.size();
+      ar &X            &JxW;
+      for (auto &l : lambda)
+        ar &l;
+      ar &n_global_markers &the_force &the_torque &momentum_old &angular_old
+        &have_momentum &last_slip;
+      AssertThrow(X.size() == n && lambda[0].size() == n,
+                  ExcMessage("checkpoint: body '" + body_name + "' has " +
+                             std::to_string(X.size()) +
+                             " markers on this rank in the checkpoint, " +
+                             std::to_string(n) + " in the scene"));
+      exchange_current = false;
+    }
+
+
     template class ImmersedBody<2>;
     template class ImmersedBody<3>;
   } // namespace Coupling

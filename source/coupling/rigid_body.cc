@@ -600,6 +600,24 @@ namespace fdas
     }
 
 
+    template <int dim>
+    void
+    RigidBody<dim>::save_checkpoint(OutputArchive &ar) const
+    {
+      ImmersedBody<dim>::save_checkpoint(ar);
+      ar &center;
+    }
+
+
+    template <int dim>
+    void
+    RigidBody<dim>::load_checkpoint(InputArchive &ar)
+    {
+      ImmersedBody<dim>::load_checkpoint(ar);
+      ar &center;
+    }
+
+
     template class RigidBody<2>;
     template class RigidBody<3>;
   } // namespace Coupling

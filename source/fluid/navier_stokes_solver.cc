@@ -855,6 +855,52 @@ namespace fdas
 
 
     template <int dim>
+    void
+    NavierStokesSolver<dim>::save_checkpoint(OutputArchive &ar) const
+    {
+      for (const Component &C : comp)
+        {
+          ar &C.u &C.conv &C.conv_old &C.force;
+          for (const auto &w : C.wall)
+            ar &w;
+        }
+      ar &p &phi                                       &div;
+      ar &t &dt_last &dt_old &cfl_last &speed_at_start &n_steps;
+      ar &frame_fixed                                  &frame_value;
+      ar                                               &the_grid.origin();
+    }
+
+
+    template <int dim>
+    void
+    NavierStokesSolver<dim>::load_checkpoint(InputArchive &ar)
+    {
+      for (Component &C : comp)
+        {
+          ar &C.u &C.conv &C.conv_old &C.force;
+          for (auto &w : C.wall)
+            ar &w;
+          // The scene check of the resume makes this impossible; a corrupt
+          // file must still not run on.
+          AssertThrow(C.u.size() == C.lat.size() &&
+                        C.force.size() == C.lat.size(),
+                      dealii::ExcMessage(
+                        "checkpoint: the fluid lattice of "
+                        "the checkpoint differs from the scene's"));
+        }
+      ar &p &phi &div;
+      AssertThrow(p.size() == plat.size(),
+                  dealii::ExcMessage("checkpoint: the pressure lattice of the "
+                                     "checkpoint differs from the scene's"));
+      ar &t &dt_last &dt_old &cfl_last &speed_at_start &n_steps;
+      ar &frame_fixed                                  &frame_value;
+      dealii::Point<dim>                                origin;
+      ar                                               &origin;
+      the_grid.set_origin(origin);
+    }
+
+
+    template <int dim>
     double
     NavierStokesSolver<dim>::relative_divergence() const
     {

@@ -504,6 +504,31 @@ namespace fdas
         write_pvd(sim.output_directory() + "/markers.pvd", marker_series);
       }
 
+    public:
+      void
+      save_checkpoint(OutputArchive &ar) const override
+      {
+        ar &next_time &count &series &slice_series &marker_series;
+      }
+
+      void
+      load_checkpoint(const Simulator<dim> &sim, InputArchive &ar) override
+      {
+        ar &next_time &count &series &slice_series &marker_series;
+        // Only the snapshots of the checkpoint stay listed: an interrupted
+        // run may have written later ones, which the resumed run rewrites.
+        if (!sim.is_root())
+          return;
+        const std::string dir = sim.output_directory() + "/";
+        if (!series.empty())
+          write_pvd(dir + "fluid.pvd", series);
+        if (!slice_series.empty())
+          write_pvd(dir + "fluid-slice.pvd", slice_series);
+        if (!marker_series.empty())
+          write_pvd(dir + "markers.pvd", marker_series);
+      }
+
+    private:
       static void
       write_pvd(const std::string                                 &file,
                 const std::vector<std::pair<double, std::string>> &s)

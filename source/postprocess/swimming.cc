@@ -382,6 +382,24 @@ namespace fdas
         }
     }
 
+    template <int dim>
+    void
+    Swimming<dim>::save_checkpoint(OutputArchive &ar) const
+    {
+      ar &have_row &t_last &fluid_energy_last &q_last &q_integral &x_start
+        &x_period &x_last &periods_done &periods;
+    }
+
+
+    template <int dim>
+    void
+    Swimming<dim>::load_checkpoint(const Simulator<dim> &, InputArchive &ar)
+    {
+      ar &have_row &t_last &fluid_energy_last &q_last &q_integral &x_start
+        &x_period &x_last &periods_done &periods;
+    }
+
+
     template class Swimming<2>;
     template class Swimming<3>;
   } // namespace Postprocess

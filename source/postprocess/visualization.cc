@@ -52,13 +52,42 @@ namespace fdas
                                   base + "_" +
                                     dealii::Utilities::int_to_string(index, 5) +
                                     ".pvtu");
-          if (sim.is_root())
-            {
-              std::ofstream pvd(sim.output_directory() + "/" + base + ".pvd");
-              dealii::DataOutBase::write_pvd_record(pvd, records[i]);
-            }
+          write_pvd(sim, i);
         }
       ++index;
+    }
+
+    template <int dim>
+    void
+    Visualization<dim>::write_pvd(const Simulator<dim> &sim,
+                                  const unsigned int    i) const
+    {
+      if (!sim.is_root())
+        return;
+      const auto       &solids = sim.solids();
+      const std::string base =
+        solids.size() > 1 ? "solid_" + solids[i]->name() : "solid";
+      std::ofstream pvd(sim.output_directory() + "/" + base + ".pvd");
+      dealii::DataOutBase::write_pvd_record(pvd, records[i]);
+    }
+
+    template <int dim>
+    void
+    Visualization<dim>::save_checkpoint(OutputArchive &ar) const
+    {
+      ar &next_time &index &records;
+    }
+
+    template <int dim>
+    void
+    Visualization<dim>::load_checkpoint(const Simulator<dim> &sim,
+                                        InputArchive         &ar)
+    {
+      ar &next_time &index &records;
+      // Snapshots an interrupted run wrote after its checkpoint leave the
+      // series; the resumed run writes them again.
+      for (unsigned int i = 0; i < records.size(); ++i)
+        write_pvd(sim, i);
     }
 
     template class Visualization<2>;

@@ -864,6 +864,73 @@ namespace fdas
 
 
     template <int dim>
+    void
+    SolidBody<dim>::save_checkpoint(OutputArchive &ar) const
+    {
+      const TimeIntegrator::State state = integrator.save();
+      save_vector(ar, state.u);
+      save_vector(ar, state.v);
+      save_vector(ar, state.a);
+      save_vector(ar, u);
+      ar &state.first_step &newton &linear &outer_t1 &load_time
+        &newton_iterations &substeps_last_step;
+      if (newton.has_tangent())
+        {
+          const Epetra_CrsMatrix &A = tangent.trilinos_matrix();
+          std::vector<double>     values;
+          values.reserve(A.NumMyNonzeros());
+          for (int row = 0; row < A.NumMyRows(); ++row)
+            {
+              int     n = 0;
+              double *v = nullptr;
+              int    *c = nullptr;
+              A.ExtractMyRowView(row, n, v, c);
+              values.insert(values.end(), v, v + n);
+            }
+          ar &values;
+        }
+    }
+
+
+    template <int dim>
+    void
+    SolidBody<dim>::load_checkpoint(InputArchive &ar)
+    {
+      TimeIntegrator::State state = integrator.save();
+      load_vector(ar, state.u);
+      load_vector(ar, state.v);
+      load_vector(ar, state.a);
+      load_vector(ar, u);
+      ar &state.first_step &newton &linear &outer_t1 &load_time
+        &newton_iterations &substeps_last_step;
+      integrator.restore(state);
+      update_active_strain(outer_t1);
+      if (newton.has_tangent())
+        {
+          std::vector<double> values;
+          ar                 &values;
+          // The sparsity is the scene's: the values go back into it in
+          // order.
+          const Epetra_CrsMatrix &A = tangent.trilinos_matrix();
+          AssertThrow(values.size() == std::size_t(A.NumMyNonzeros()),
+                      ExcMessage("checkpoint: the solid's tangent has another "
+                                 "sparsity than the scene's"));
+          std::size_t k = 0;
+          for (int row = 0; row < A.NumMyRows(); ++row)
+            {
+              int     n = 0;
+              double *v = nullptr;
+              int    *c = nullptr;
+              A.ExtractMyRowView(row, n, v, c);
+              std::copy(values.begin() + k, values.begin() + k + n, v);
+              k += n;
+            }
+          linear.set_matrix(tangent);
+        }
+    }
+
+
+    template <int dim>
     double
     SolidBody<dim>::tangent_error(const VectorType &direction,
                                   const double      epsilon)
@@ -1410,6 +1477,10 @@ namespace fdas
       data_out.build_patches(deformed, 1);
       DataOutBase::VtkFlags flags;
       flags.time = time;
+      // zlib's fastest level: deal.II's default (the strongest) took a third
+      // of the output time of a cheap coupled run for a few percent of size
+      // (doc/output_cost.md).
+      flags.compression_level = DataOutBase::VtkFlags::best_speed;
       data_out.set_flags(flags);
       data_out.write_vtu_with_pvtu_record(
         directory + "/", basename, output_index, mpi_communicator, 5, 0);

@@ -120,6 +120,30 @@ namespace fdas
       : std::runtime_error("benchmark check failed: " + message)
     {}
   };
+  /**
+   * A run stopped by SIGTERM or SIGINT at the end of a step, after writing
+   * its checkpoint: the message says where and how to resume; the command
+   * line exits with 128 + the signal's number.
+   */
+  class Interrupted : public std::runtime_error
+  {
+  public:
+    /// @p signal: the signal's number; @p message: the line to print.
+    Interrupted(const int signal, const std::string &message)
+      : std::runtime_error(message)
+      , signal_number(signal)
+    {}
+
+    /// The signal that stopped the run.
+    int
+    signal() const
+    {
+      return signal_number;
+    }
+
+  private:
+    int signal_number;
+  };
 } // namespace fdas
 
 #endif

@@ -29,6 +29,11 @@ namespace fdas
     std::string
     start(const std::string &directory);
 
+    /// Continues the list of the run a resumed run continues: nothing is
+    /// removed, the files listed stay listed. Returns the header line.
+    std::string
+    resume(const std::string &directory);
+
     /// Appends the files written or changed since the last call (a stat of
     /// the directory when nothing was added, a scan otherwise).
     void

@@ -59,9 +59,19 @@ namespace fdas
     static std::string
     solid_section(const unsigned int i);
 
-    /// Builds the components, then runs the time loop.
+    /// Builds the components, then runs the time loop (from the checkpoint
+    /// given to resume_from(), if any).
     void
     run();
+
+    /**
+     * Makes run() continue the run whose checkpoint is @p checkpoint_dir
+     * (Checkpoint::find() of its output directory) instead of starting at
+     * t = 0; the scene must be the one the checkpoint was written with
+     * (the command line checks that with Checkpoint::check_scene()).
+     */
+    void
+    resume_from(const std::string &checkpoint_dir);
 
     /// The first solid (null if the scene has none).
     const Solid::SolidBody<dim> *
@@ -169,6 +179,16 @@ namespace fdas
     print_header() const;
     void
     finish();
+    /// Writes a checkpoint if one is due (interval, wall clock, a signal,
+    /// the end); throws Interrupted after a signal's checkpoint.
+    void
+    checkpoint_if_due();
+    /// Writes the state of every component into OUTPUT/checkpoint.
+    void
+    write_checkpoint();
+    /// Reads it back (instead of the initial state).
+    void
+    load_checkpoint();
 
     MPI_Comm                   mpi_communicator;
     dealii::ConditionalOStream pcout;
@@ -202,6 +222,16 @@ namespace fdas
     unsigned int                                              current_step = 0;
     bool                                                      last_step = false;
     dealii::TimerOutput                                       timer;
+    /// 'Checkpoint' subsection: every N steps, every M minutes, at the end.
+    unsigned int checkpoint_interval  = 0;
+    double       checkpoint_minutes   = 0;
+    bool         checkpoint_at_end    = false;
+    unsigned int n_checkpoints        = 0;
+    double       last_checkpoint_wall = 0;
+    /// Every parameter of the scene (a complete .prm; kept in checkpoints).
+    std::string scene_parameters;
+    /// The checkpoint to resume from ("" for a new run).
+    std::string resume_directory;
   };
 } // namespace fdas
 

@@ -124,6 +124,14 @@ namespace fdas
       fluid_stress_number(const Fluid::NavierStokesSolver<dim> &fluid,
                           const double                          dt) const;
 
+      /// Adds the torque centre (it moves with the body).
+      void
+      save_checkpoint(OutputArchive &ar) const override;
+
+      /// Reads it back.
+      void
+      load_checkpoint(InputArchive &ar) override;
+
     protected:
       void
       update_markers(const Fluid::NavierStokesSolver<dim> &fluid,

@@ -169,6 +169,16 @@ namespace fdas
         return n_global_markers;
       }
 
+      /// Writes the body's state for a checkpoint: markers, multiplier, the
+      /// momentum the force's time derivative needs (derived classes add
+      /// theirs).
+      virtual void
+      save_checkpoint(OutputArchive &ar) const;
+
+      /// Reads it back (the kernel weights are recomputed on first use).
+      virtual void
+      load_checkpoint(InputArchive &ar);
+
       /// Registry name of the delta kernel in use.
       const std::string &
       kernel_name() const

@@ -79,6 +79,14 @@ namespace fdas
       dealii::Tensor<1, dim>
       center_of_mass_velocity(const double t) const override;
 
+      /// Adds the torque centre (it moves with the body).
+      void
+      save_checkpoint(OutputArchive &ar) const override;
+
+      /// Reads it back.
+      void
+      load_checkpoint(InputArchive &ar) override;
+
     protected:
       void
       target_velocity(const Fluid::NavierStokesSolver<dim> &fluid,

@@ -155,6 +155,13 @@ namespace fdas
         lower_corner += U * dt;
       }
 
+      /// Puts the frame at @p origin (a resumed run).
+      void
+      set_origin(const dealii::Point<dim> &origin)
+      {
+        lower_corner = origin;
+      }
+
       /// First cell (along the last axis) of this rank's slab.
       unsigned int
       slab_begin() const

@@ -7,6 +7,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/tensor.h>
 
+#include <fdas/core/checkpoint.h>
 #include <fdas/fluid/grid.h>
 #include <fdas/fluid/separable_solver.h>
 
@@ -193,6 +194,15 @@ namespace fdas
       /// divergence).
       double
       relative_divergence() const;
+
+      /// Writes what the next step needs (velocities, convection history,
+      /// pressure, time, frame) for a checkpoint.
+      void
+      save_checkpoint(OutputArchive &ar) const;
+
+      /// Reads it back (the solver set up by the same scene and ranks).
+      void
+      load_checkpoint(InputArchive &ar);
 
       /// The grid (spacing, cells, moving origin).
       const Grid<dim> &

@@ -3,6 +3,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <fdas/core/checkpoint.h>
 #include <fdas/core/plugin_registry.h>
 #include <fdas/postprocess/statistics.h>
 
@@ -43,6 +44,23 @@ namespace fdas
       /// Called at every statistics step; adds columns to @p statistics.
       virtual void
       execute(const Simulator<dim> &simulator, Statistics &statistics) = 0;
+
+      /// Writes what the postprocessor carries from step to step (a series
+      /// of files, a running average) for a checkpoint; nothing by default.
+      virtual void
+      save_checkpoint(OutputArchive &ar) const
+      {
+        (void)ar;
+      }
+
+      /// Reads it back in a resumed run (after initialize()); a series
+      /// rewrites its index file to the checkpoint's entries.
+      virtual void
+      load_checkpoint(const Simulator<dim> &simulator, InputArchive &ar)
+      {
+        (void)simulator;
+        (void)ar;
+      }
 
       /// Called once at the end of the run with the full statistics.
       virtual void

@@ -1,6 +1,9 @@
 #ifndef fdas_postprocess_statistics_h
 #define fdas_postprocess_statistics_h
 
+#include <boost/serialization/map.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
 #include <map>
 #include <string>
 #include <vector>
@@ -62,6 +65,17 @@ namespace fdas
       /// every step costs O(1) per row instead of O(rows).
       void
       append(const std::string &filename);
+
+      /// The rows and columns for a checkpoint; after loading, the next
+      /// append() rewrites the whole file (the rows of a resumed run).
+      template <class Archive>
+      void
+      serialize(Archive &ar, const unsigned int)
+      {
+        ar &names &index &descriptions &rows &current;
+        if constexpr (Archive::is_loading::value)
+          rows_written = columns_written = 0;
+      }
 
     private:
       std::vector<std::string>           names;

@@ -50,11 +50,27 @@ namespace fdas
                const Statistics     &statistics,
                std::ostream         &out) override;
 
+      /// The running period's sums, the start and the completed periods.
+      void
+      save_checkpoint(OutputArchive &ar) const override;
+
+      /// Reads them back.
+      void
+      load_checkpoint(const Simulator<dim> &simulator,
+                      InputArchive         &ar) override;
+
     private:
       /// Averages of one complete period.
       struct PeriodValues
       {
         double mean_U = 0, mean_E = 0, E_f = 0, eta = 0, C_d = 0, C_w = 0;
+
+        template <class Archive>
+        void
+        serialize(Archive &ar, const unsigned int)
+        {
+          ar &mean_U &mean_E &E_f &eta &C_d &C_w;
+        }
       };
 
       std::string body_name;
@@ -92,6 +108,13 @@ namespace fdas
           P += 0.5 * (a.P + b.P) * dt;
           F += 0.5 * (a.F + b.F) * dt;
           FL += 0.5 * (a.FL + b.FL) * dt;
+        }
+
+        template <class Archive>
+        void
+        serialize(Archive &ar, const unsigned int)
+        {
+          ar &E &P &F &FL;
         }
       };
 

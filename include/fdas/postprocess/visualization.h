@@ -30,7 +30,20 @@ namespace fdas
       void
       execute(const Simulator<dim> &simulator, Statistics &statistics) override;
 
+      /// The series so far and the time of the next snapshot.
+      void
+      save_checkpoint(OutputArchive &ar) const override;
+
+      /// Reads them back and rewrites the .pvd files to the checkpoint's.
+      void
+      load_checkpoint(const Simulator<dim> &simulator,
+                      InputArchive         &ar) override;
+
     private:
+      /// Writes solid @p i's .pvd (rank 0).
+      void
+      write_pvd(const Simulator<dim> &simulator, const unsigned int i) const;
+
       double       interval  = 0.1;
       double       next_time = 0;
       unsigned int index     = 0;

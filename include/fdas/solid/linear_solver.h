@@ -92,6 +92,17 @@ namespace fdas
       /// 'direct' on one rank: factorizations by Cholesky and by LU.
       unsigned int n_cholesky = 0, n_lu = 0;
 
+      /// The choice between Cholesky and LU (a checkpoint): a run that fell
+      /// back to LU keeps LU when resumed. (The counters count this process's
+      /// factorizations: a resumed run factorizes the restored tangent once
+      /// more.)
+      template <class Archive>
+      void
+      serialize(Archive &ar, const unsigned int)
+      {
+        ar &use_cholesky;
+      }
+
     private:
       /// Factorizes the matrix or builds the preconditioner.
       void

@@ -99,11 +99,20 @@ namespace fdas
         return tangent_update;
       }
 
-      /// Forgets the reused tangent (the matrix changed, e.g. a new dt).
+      /// Whether the last tangent is still in use, and the counters (a
+      /// checkpoint; the tangent itself is the problem's).
+      template <class Archive>
       void
-      invalidate_tangent()
+      serialize(Archive &ar, const unsigned int)
       {
-        have_tangent = false;
+        ar &have_tangent &total_iterations &n_tangents;
+      }
+
+      /// True if the next iteration may reuse the last tangent.
+      bool
+      has_tangent() const
+      {
+        return have_tangent;
       }
 
       /// Sum of the iterations of all solve() calls.

@@ -14,6 +14,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <fdas/actuation/active_strain.h>
+#include <fdas/core/checkpoint.h>
 #include <fdas/material_model/interface.h>
 #include <fdas/solid/geometry/interface.h>
 #include <fdas/solid/linear_solver.h>
@@ -334,6 +335,19 @@ namespace fdas
       {
         return substeps_last_step;
       }
+
+      /**
+       * Writes what the next step needs for a checkpoint: the integrator's
+       * history (u^n, v^n, a^n), the Newton solver's state and, while the
+       * next step may reuse it, the tangent matrix (a fresh tangent would
+       * change the iterates of a resumed run).
+       */
+      void
+      save_checkpoint(OutputArchive &ar) const;
+
+      /// Reads it back into the body set up by the same scene and ranks.
+      void
+      load_checkpoint(InputArchive &ar);
 
       /// Newton iterations of the last step.
       unsigned int
