@@ -34,7 +34,8 @@ namespace fdas
      *   eigenvalues are real.
      *
      * 'Output format' = binary (default) writes the arrays zlib-compressed
-     * and base64-encoded (VtkXml), ascii as text with 8 digits.
+     * and base64-encoded (VtkXml; zlib level 'Compression level'), ascii as
+     * text with 8 digits. Every piece carries the time as its TIME field.
      * With 'Slice normal' (3D) the same fields are also written on one plane
      * of cell centres, the layer of cells that contains 'Slice position'
      * along the normal when the run starts (it moves with the grid in a
@@ -91,6 +92,23 @@ namespace fdas
           "size); ascii: text with 8 significant digits (for reading the "
           "files by eye).");
         prm.declare_entry(
+          "Output precision",
+          "double",
+          dealii::Patterns::Selection("double|single"),
+          "Precision of the grid fields (the coordinates and markers are "
+          "always double): single (Float32, 7 digits, as deal.II's own VTU "
+          "output) halves the bytes and the compression time of a snapshot "
+          "(doc/output_cost.md); double (Float64) keeps every digit for "
+          "analysis scripts.");
+        prm.declare_entry(
+          "Compression level",
+          "1",
+          dealii::Patterns::Integer(0, 9),
+          "zlib level of the binary arrays: 1 (fastest; default), 6 (zlib's "
+          "default, about 5x the time of 1 on the fluid fields for 4 % fewer "
+          "bytes, doc/output_cost.md), 9 (smallest), 0 (stored, no "
+          "compression).");
+        prm.declare_entry(
           "Slice normal",
           "none",
           dealii::Patterns::Selection("none|x|y|z"),
@@ -136,11 +154,13 @@ namespace fdas
                 "is given but 'Slice normal' is none: set a slice or leave "
                 "'Slice fields' empty");
           }
-        interval        = prm.get_double("Output interval");
-        write_markers   = prm.get_bool("Write markers");
-        format          = VtkXml::parse_format(prm.get("Output format"));
-        write_full_grid = prm.get_bool("Write full grid");
-        slice_position  = prm.get_double("Slice position");
+        interval          = prm.get_double("Output interval");
+        write_markers     = prm.get_bool("Write markers");
+        format            = VtkXml::parse_format(prm.get("Output format"));
+        compression_level = prm.get_integer("Compression level");
+        single            = prm.get("Output precision") == "single";
+        write_full_grid   = prm.get_bool("Write full grid");
+        slice_position    = prm.get_double("Slice position");
         const std::string normal = prm.get("Slice normal");
         slice_axis = (normal == "none" ? -1 : int(normal[0] - 'x'));
         if (slice_axis >= 0 && dim == 2)
@@ -258,8 +278,10 @@ namespace fdas
               << "<?xml version=\"1.0\"?>\n<VTKFile type=\"RectilinearGrid\" version=\"0.1\""
               << VtkXml::file_attributes(format) << ">\n"
               << "<RectilinearGrid WholeExtent=\"" << extent(plo, phi)
-              << "\">\n<Piece Extent=\"" << extent(plo, phi)
-              << "\">\n<Coordinates>\n";
+              << "\">\n";
+            VtkXml::write_time_field(out, sim.time());
+            out << "<Piece Extent=\"" << extent(plo, phi)
+                << "\">\n<Coordinates>\n";
             for (unsigned int d = 0; d < 3; ++d)
               {
                 std::vector<double> x;
@@ -270,7 +292,8 @@ namespace fdas
                     x.push_back(g.origin()[d] + i * g.h());
                 else
                   x.push_back(0);
-                VtkXml::write_data_array(out, format, "", 0, x);
+                VtkXml::write_data_array(
+                  out, format, "", 0, x, compression_level);
               }
             out << "</Coordinates>\n<CellData>\n";
             write_cell_data(fluid, lo, hi, flat_axis >= 0, out);
@@ -314,7 +337,8 @@ namespace fdas
         out << "</PCoordinates>\n<PCellData>\n";
         for (const Field &f : fields(flat_axis >= 0))
           {
-            out << "<PDataArray type=\"Float64\" Name=\"" << f.name << '"';
+            out << "<PDataArray type=\"" << (single ? "Float32" : "Float64")
+                << "\" Name=\"" << f.name << '"';
             if (f.n_components > 1)
               out << " NumberOfComponents=\"" << f.n_components << '"';
             out << "/>\n";
@@ -423,8 +447,17 @@ namespace fdas
                     break;
                 }
             });
-            VtkXml::write_data_array(
-              out, format, f.name, f.n_components > 1 ? f.n_components : 0, v);
+            const unsigned int nc = f.n_components > 1 ? f.n_components : 0;
+            if (single)
+              VtkXml::write_data_array(out,
+                                       format,
+                                       f.name,
+                                       nc,
+                                       std::vector<float>(v.begin(), v.end()),
+                                       compression_level);
+            else
+              VtkXml::write_data_array(
+                out, format, f.name, nc, v, compression_level);
           }
       }
 
@@ -473,17 +506,24 @@ namespace fdas
           m << std::setprecision(10)
             << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\""
             << VtkXml::file_attributes(format) << ">\n"
-            << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n
-            << "\" NumberOfCells=\"" << n << "\">\n<Points>\n";
-          VtkXml::write_data_array(m, format, "", 3, x);
+            << "<UnstructuredGrid>\n";
+          VtkXml::write_time_field(m, sim.time());
+          m << "<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n
+            << "\">\n<Points>\n";
+          VtkXml::write_data_array(m, format, "", 3, x, compression_level);
           m << "</Points>\n<Cells>\n";
-          VtkXml::write_data_array(m, format, "connectivity", 0, connectivity);
-          VtkXml::write_data_array(m, format, "offsets", 0, offsets);
-          VtkXml::write_data_array(m, format, "types", 0, types);
+          VtkXml::write_data_array(
+            m, format, "connectivity", 0, connectivity, compression_level);
+          VtkXml::write_data_array(
+            m, format, "offsets", 0, offsets, compression_level);
+          VtkXml::write_data_array(
+            m, format, "types", 0, types, compression_level);
           m << "</Cells>\n<PointData>\n";
-          VtkXml::write_data_array(m, format, "JxW", 0, jxw);
-          VtkXml::write_data_array(m, format, "multiplier", 3, lambda);
-          VtkXml::write_data_array(m, format, "body", 0, body);
+          VtkXml::write_data_array(m, format, "JxW", 0, jxw, compression_level);
+          VtkXml::write_data_array(
+            m, format, "multiplier", 3, lambda, compression_level);
+          VtkXml::write_data_array(
+            m, format, "body", 0, body, compression_level);
           m << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
         }
         if (rank != 0)
@@ -519,7 +559,9 @@ namespace fdas
 
       std::vector<std::string> grid_fields, slice_fields;
       bool                     write_markers = true, write_full_grid = true;
-      VtkXml::Format           format = VtkXml::Format::binary;
+      VtkXml::Format           format            = VtkXml::Format::binary;
+      int                      compression_level = 1;
+      bool                     single            = false;
       // Slice: the axis (-1: none), the position and the layer of cells.
       int                                         slice_axis     = -1;
       double                                      slice_position = 0;

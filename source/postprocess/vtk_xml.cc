@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 #include <zlib.h>
 
@@ -21,6 +23,11 @@ namespace fdas
         struct VtkType<double>
         {
           static constexpr const char *name = "Float64";
+        };
+        template <>
+        struct VtkType<float>
+        {
+          static constexpr const char *name = "Float32";
         };
         template <>
         struct VtkType<std::int32_t>
@@ -102,8 +109,13 @@ namespace fdas
                        const Format          format,
                        const std::string    &name,
                        const unsigned int    n_components,
-                       const std::vector<T> &values)
+                       const std::vector<T> &values,
+                       const int             compression_level)
       {
+        if (compression_level < 0 || compression_level > 9)
+          throw std::invalid_argument("zlib compression level " +
+                                      std::to_string(compression_level) +
+                                      " is not in 0-9");
         out << "<DataArray type=\"" << VtkType<T>::name << '"';
         if (!name.empty())
           out << " Name=\"" << name << '"';
@@ -142,7 +154,7 @@ namespace fdas
                                              &length,
                                              bytes + begin,
                                              size,
-                                             Z_DEFAULT_COMPRESSION);
+                                             compression_level);
                 if (status != Z_OK)
                   throw std::runtime_error(
                     "zlib failed to compress a VTK data array (" + name +
@@ -166,25 +178,47 @@ namespace fdas
                                const Format,
                                const std::string &,
                                const unsigned int,
-                               const std::vector<double> &);
+                               const std::vector<double> &,
+                               const int);
+      template void
+      write_data_array<float>(std::ostream &,
+                              const Format,
+                              const std::string &,
+                              const unsigned int,
+                              const std::vector<float> &,
+                              const int);
       template void
       write_data_array<std::int32_t>(std::ostream &,
                                      const Format,
                                      const std::string &,
                                      const unsigned int,
-                                     const std::vector<std::int32_t> &);
+                                     const std::vector<std::int32_t> &,
+                                     const int);
       template void
       write_data_array<std::int64_t>(std::ostream &,
                                      const Format,
                                      const std::string &,
                                      const unsigned int,
-                                     const std::vector<std::int64_t> &);
+                                     const std::vector<std::int64_t> &,
+                                     const int);
       template void
       write_data_array<std::uint8_t>(std::ostream &,
                                      const Format,
                                      const std::string &,
                                      const unsigned int,
-                                     const std::vector<std::uint8_t> &);
+                                     const std::vector<std::uint8_t> &,
+                                     const int);
+
+      void
+      write_time_field(std::ostream &out, const double time)
+      {
+        // Ascii in any file (the format is per array); 17 digits round-trip.
+        std::ostringstream t;
+        t << std::setprecision(17) << time;
+        out << "<FieldData>\n<DataArray type=\"Float64\" Name=\"TIME\" "
+               "NumberOfTuples=\"1\" format=\"ascii\">"
+            << t.str() << "</DataArray>\n</FieldData>\n";
+      }
     } // namespace VtkXml
   }   // namespace Postprocess
 } // namespace fdas

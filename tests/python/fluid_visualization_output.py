@@ -13,7 +13,13 @@ scripts/fdas_output.py:
   grid, bit for bit; on 2 ranks too (z: the layer lies in one rank's slab;
   x: every rank writes its part of the plane);
 - `Write full grid = false` writes the slice series only;
-- `Slice fields` gives the slice its own fields.
+- `Slice fields` gives the slice its own fields;
+- every .vtr piece carries its time as the field TIME, the time of its entry
+  in the .pvd;
+- `Compression level` 0 (stored) and 9 hold the values of level 1 (the
+  default) bit for bit, in more bytes (0) and no more bytes (9);
+- `Output precision = single` writes Float32 fields, the double fields
+  rounded to float bit for bit, in fewer bytes.
 Usage: fluid_visualization_output.py FDAS_BINARY WORKDIR
 """
 import glob
@@ -22,6 +28,7 @@ import os
 import shutil
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
 
 import numpy as np
 
@@ -152,6 +159,49 @@ check(arrays(own, "fluid.pvd") == ["lambda_ci"] and
       np.array_equal(own_vorticity[0], b["vorticity"][k]),
       "'Slice fields = vorticity' with 'Fields = lambda ci': the grid has "
       "lambda_ci only, the slice vorticity only, the grid's layer bit for bit")
+
+
+# TIME in every piece: the .pvd's time of that file.
+series = read_pvd(binary, "fluid.pvd")
+ok = len(series) >= 2
+for tp, path in series:
+    for piece in glob.glob(path.replace(".pvtr", ".*.vtr")):
+        text = open(piece, errors="replace").read()
+        m = text.split('Name="TIME" NumberOfTuples="1" format="ascii">')
+        # The .pvd has 10 digits, TIME 17.
+        ok = ok and len(m) == 2 and abs(float(m[1].split("<")[0]) - tp) <= 1e-9 * max(1, tp)
+check(ok, "every .vtr piece holds TIME, the time of its .pvd entry to 1e-9 (%d snapshots)"
+      % len(series))
+
+
+def raw_arrays(directory):
+    """{field: values} of the last full-grid snapshot, with the array types."""
+    _, path = pick(read_pvd(directory, "fluid.pvd"), "last")
+    piece = glob.glob(path.replace(".pvtr", ".*.vtr"))[0]
+    types = dict((a.get("Name"), a.get("type")) for a in
+                 ET.parse(piece).getroot().iter("DataArray"))
+    return {f: read_rectilinear(path, f)[3] for f in FIELDS}, types
+
+
+level0, level9 = run("level-0", Compression_level="0"), run("level-9", Compression_level="9")
+b1, _ = raw_arrays(binary)
+b0, _ = raw_arrays(level0)
+b9, _ = raw_arrays(level9)
+s1, s0, s9 = (size(d, "fluid-0*") for d in (binary, level0, level9))
+check(all(np.array_equal(b0[f], b1[f]) and np.array_equal(b9[f], b1[f]) for f in FIELDS)
+      and s0 > 1.05 * s1 and s9 <= s1,
+      "Compression level 0, 1, 9: the same values bit for bit; %d, %d, %d bytes"
+      % (s0, s1, s9))
+
+single = run("single", Output_precision="single")
+bs, types = raw_arrays(single)
+_, types_double = raw_arrays(binary)
+ss = size(single, "fluid-0*")
+check(all(types[f] == "Float32" and types_double[f] == "Float64" for f in FIELDS) and
+      all(np.array_equal(bs[f], b1[f].astype(np.float32)) for f in FIELDS) and
+      ss < 0.75 * s1,
+      "Output precision = single: Float32 fields, the double ones rounded to float "
+      "bit for bit, %d bytes against %d" % (ss, s1))
 
 print("fluid_visualization_output: %s" % ("all checks passed" if not failed else
                                           "%d check(s) failed" % len(failed)))

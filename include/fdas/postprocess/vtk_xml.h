@@ -19,7 +19,8 @@ namespace fdas
      * blocks of at most 1 MiB, each compressed with zlib; the element holds
      * the base64 of the header (UInt64 numbers: the number of blocks, the
      * block size, the size of the last block, the compressed size of each
-     * block) followed by the base64 of the compressed blocks, as VTK's
+     * block) followed by the base64 of the compressed blocks (zlib level
+     * 'compression_level', 0-9), as VTK's
      * vtkZLibDataCompressor (and deal.II's VTU writer, with one block and a
      * UInt32 header) writes it; the <VTKFile> element must carry
      * file_attributes().
@@ -45,10 +46,13 @@ namespace fdas
       /**
        * Writes <DataArray type="..." [Name="NAME"] [NumberOfComponents="N"]
        * format="..."> with @p values (component fastest) and its closing
-       * tag. T is double (Float64), std::int32_t (Int32), std::int64_t
-       * (Int64) or std::uint8_t (UInt8). An empty @p name writes no Name
-       * (coordinates, points); @p n_components = 0 writes no
-       * NumberOfComponents.
+       * tag. T is double (Float64), float (Float32), std::int32_t (Int32),
+       * std::int64_t (Int64) or std::uint8_t (UInt8). An empty @p name writes
+       * no Name (coordinates, points); @p n_components = 0 writes no
+       * NumberOfComponents. @p compression_level is zlib's (0: stored, 1:
+       * fastest, 9: smallest; binary only): on the fluid fields level 1 is
+       * about five times faster than zlib's default 6, for 4 % more bytes
+       * (doc/output_cost.md).
        */
       template <typename T>
       void
@@ -56,7 +60,13 @@ namespace fdas
                        const Format          format,
                        const std::string    &name,
                        const unsigned int    n_components,
-                       const std::vector<T> &values);
+                       const std::vector<T> &values,
+                       const int             compression_level);
+
+      /// Writes <FieldData> with the Float64 TIME = @p time (the field
+      /// ParaView shows as the time of a file read on its own).
+      void
+      write_time_field(std::ostream &out, const double time);
 
       /// The base64 text (RFC 4648, with padding) of @p n bytes at @p data.
       std::string
