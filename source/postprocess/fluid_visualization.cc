@@ -411,42 +411,70 @@ namespace fdas
                       const bool                            slice,
                       std::ostream                         &out) const
       {
-        constexpr unsigned int nw = (dim == 2 ? 1 : 3);
-        std::vector<double>    v;
-        for (const Field &f : fields(slice))
+        constexpr unsigned int nw   = (dim == 2 ? 1 : 3);
+        const auto             list = fields(slice);
+        // |omega| and lambda_ci from one velocity gradient per cell (its
+        // antisymmetric part is cell_vorticity(), to round-off): one pass of
+        // 30 reads per cell instead of 48 for |omega| and 30 more for
+        // lambda_ci, the largest part of a 3D snapshot (doc/output_cost.md).
+        const bool both =
+          std::any_of(list.begin(),
+                      list.end(),
+                      [](const Field &f) {
+                        return f.kind == Kind::vorticity_magnitude;
+                      }) &&
+          std::any_of(list.begin(), list.end(), [](const Field &f) {
+            return f.kind == Kind::lambda_ci;
+          });
+        std::size_t n_cells = 1;
+        for (unsigned int d = 0; d < dim; ++d)
+          n_cells *= std::max(hi[d] - lo[d], 0);
+        std::vector<double> v, lambda;
+        v.reserve(3 * n_cells);
+        for (const Field &f : list)
           {
             v.clear();
-            for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
-              switch (f.kind)
-                {
-                  case Kind::velocity:
-                    for (unsigned int c = 0; c < 3; ++c)
-                      v.push_back(c < dim ? cell_velocity<dim>(fluid, l, c) :
-                                            0.0);
-                    break;
-                  case Kind::pressure:
-                    v.push_back(fluid.pressure()[fluid.lattice(dim).index(l)]);
-                    break;
-                  case Kind::vorticity:
-                    for (unsigned int k = 0; k < nw; ++k)
-                      v.push_back(cell_vorticity<dim>(fluid, l, k));
-                    break;
-                    case Kind::vorticity_magnitude: {
-                      double w2 = 0;
-                      for (unsigned int k = 0; k < nw; ++k)
-                        {
-                          const double w = cell_vorticity<dim>(fluid, l, k);
-                          w2 += w * w;
-                        }
-                      v.push_back(std::sqrt(w2));
+            if (f.kind == Kind::lambda_ci && both)
+              v.swap(lambda);
+            else
+              for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
+                switch (f.kind)
+                  {
+                    case Kind::velocity:
+                      for (unsigned int c = 0; c < 3; ++c)
+                        v.push_back(c < dim ? cell_velocity<dim>(fluid, l, c) :
+                                              0.0);
                       break;
-                    }
-                  case Kind::lambda_ci:
-                    v.push_back(swirling_strength<dim>(
-                      cell_velocity_gradient<dim>(fluid, l)));
-                    break;
-                }
-            });
+                    case Kind::pressure:
+                      v.push_back(
+                        fluid.pressure()[fluid.lattice(dim).index(l)]);
+                      break;
+                    case Kind::vorticity:
+                      for (unsigned int k = 0; k < nw; ++k)
+                        v.push_back(cell_vorticity<dim>(fluid, l, k));
+                      break;
+                      case Kind::vorticity_magnitude: {
+                        const auto G  = cell_velocity_gradient<dim>(fluid, l);
+                        double     w2 = 0;
+                        for (unsigned int k = 0; k < nw; ++k)
+                          {
+                            // omega_k = G[j][i] - G[i][j], (i, j, k) cyclic.
+                            const unsigned int i = (dim == 2 ? 0 : (k + 1) % 3),
+                                               j = (dim == 2 ? 1 : (k + 2) % 3);
+                            const double w       = G[j][i] - G[i][j];
+                            w2 += w * w;
+                          }
+                        v.push_back(std::sqrt(w2));
+                        if (both)
+                          lambda.push_back(swirling_strength<dim>(G));
+                        break;
+                      }
+                    case Kind::lambda_ci:
+                      v.push_back(swirling_strength<dim>(
+                        cell_velocity_gradient<dim>(fluid, l)));
+                      break;
+                  }
+              });
             const unsigned int nc = f.n_components > 1 ? f.n_components : 0;
             if (single)
               VtkXml::write_data_array(out,

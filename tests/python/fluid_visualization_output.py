@@ -13,7 +13,8 @@ scripts/fdas_output.py:
   grid, bit for bit; on 2 ranks too (z: the layer lies in one rank's slab;
   x: every rank writes its part of the plane);
 - `Write full grid = false` writes the slice series only;
-- `Slice fields` gives the slice its own fields;
+- `Slice fields` gives the slice its own fields; lambda_ci alone is
+  lambda_ci beside vorticity_magnitude (one gradient per cell for both);
 - every .vtr piece carries its time as the field TIME, the time of its entry
   in the .pvd;
 - `Compression level` 0 (stored) and 9 hold the values of level 1 (the
@@ -160,6 +161,12 @@ check(arrays(own, "fluid.pvd") == ["lambda_ci"] and
       "'Slice fields = vorticity' with 'Fields = lambda ci': the grid has "
       "lambda_ci only, the slice vorticity only, the grid's layer bit for bit")
 
+
+# lambda_ci alone (the pass of its own) and beside |omega| (from the same
+# gradient as |omega|) are the same numbers.
+_, own_grid = pick(read_pvd(own, "fluid.pvd"), "last")
+check(np.array_equal(read_rectilinear(own_grid, "lambda_ci")[3], b["lambda_ci"]),
+      "lambda_ci written alone and beside vorticity_magnitude: bit for bit")
 
 # TIME in every piece: the .pvd's time of that file.
 series = read_pvd(binary, "fluid.pvd")
