@@ -35,7 +35,8 @@ namespace fdas
      *
      * 'Output format' = binary (default) writes the arrays zlib-compressed
      * and base64-encoded (VtkXml; zlib level 'Compression level'), ascii as
-     * text with 8 digits. Every piece carries the time as its TIME field.
+     * text with 8 digits; 'Output precision' = single writes the fields as
+     * Float32. Every piece carries the time as its TIME field.
      * With 'Slice normal' (3D) the same fields are also written on one plane
      * of cell centres, the layer of cells that contains 'Slice position'
      * along the normal when the run starts (it moves with the grid in a
@@ -97,17 +98,19 @@ namespace fdas
           dealii::Patterns::Selection("double|single"),
           "Precision of the grid fields (the coordinates and markers are "
           "always double): single (Float32, 7 digits, as deal.II's own VTU "
-          "output) halves the bytes and the compression time of a snapshot "
-          "(doc/output_cost.md); double (Float64) keeps every digit for "
-          "analysis scripts.");
+          "output) about halves a snapshot (the 3D plate's: 43 to 21 MB, "
+          "write 4.1 to 2.5 s, doc/output_cost.md); double (Float64) keeps "
+          "every digit for analysis scripts.");
         prm.declare_entry(
           "Compression level",
           "1",
           dealii::Patterns::Integer(0, 9),
-          "zlib level of the binary arrays: 1 (fastest; default), 6 (zlib's "
-          "default, about 5x the time of 1 on the fluid fields for 4 % fewer "
-          "bytes, doc/output_cost.md), 9 (smallest), 0 (stored, no "
-          "compression).");
+          "zlib level of the binary arrays: 0 (stored, no compression) to 9 "
+          "(smallest). 1 (default) took a quarter of the time of zlib's "
+          "default 6 on a 2D beam snapshot from rest, for 3 % more bytes; "
+          "the Float64 fields of a developed flow hardly compress at any "
+          "level (3.5 %), and 0 then saves the zlib time "
+          "(doc/output_cost.md).");
         prm.declare_entry(
           "Slice normal",
           "none",

@@ -50,9 +50,7 @@ namespace fdas
        * std::int64_t (Int64) or std::uint8_t (UInt8). An empty @p name writes
        * no Name (coordinates, points); @p n_components = 0 writes no
        * NumberOfComponents. @p compression_level is zlib's (0: stored, 1:
-       * fastest, 9: smallest; binary only): on the fluid fields level 1 is
-       * about five times faster than zlib's default 6, for 4 % more bytes
-       * (doc/output_cost.md).
+       * fastest, 9: smallest; binary only; costs in doc/output_cost.md).
        */
       template <typename T>
       void
