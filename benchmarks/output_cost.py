@@ -4,7 +4,7 @@ share of a run at the paper's snapshot interval. Writes doc/output_cost.md.
 
 Scenes, each from rest for a short stretch with the scene file's grid:
 - beam2d: prm/paper/fig4_beam_sinusoidal.prm (4096 x 512 cells, beam 160 x 8; the
-  file's output: |omega| ... 'Fields = vorticity', no markers, fluid and solid every
+  file's output: omega_z ('Fields = vorticity'), no markers, fluid and solid every
   0.5);
 - fsi2_40: prm/benchmarks/turek_hron_fsi2.prm as shipped (D/h = 40, 440 x 164);
 - fsi2_100: the same at the paper's grid density along x (D/h = 100, 1100 x 410, bar
