@@ -34,7 +34,9 @@ namespace fdas
      *   eigenvalues are real.
      *
      * 'Output format' = binary (default) writes the arrays zlib-compressed
-     * and base64-encoded (VtkXml), ascii as text with 8 digits.
+     * and base64-encoded (VtkXml; zlib level 'Compression level'), ascii as
+     * text with 8 digits; 'Output precision' = single writes the fields as
+     * Float32. Every piece carries the time as its TIME field.
      * With 'Slice normal' (3D) the same fields are also written on one plane
      * of cell centres, the layer of cells that contains 'Slice position'
      * along the normal when the run starts (it moves with the grid in a
@@ -91,6 +93,25 @@ namespace fdas
           "size); ascii: text with 8 significant digits (for reading the "
           "files by eye).");
         prm.declare_entry(
+          "Output precision",
+          "double",
+          dealii::Patterns::Selection("double|single"),
+          "Precision of the grid fields (the coordinates and markers are "
+          "always double): single (Float32, 7 digits, as deal.II's own VTU "
+          "output) about halves a snapshot (the 3D plate's: 43 to 21 MB, "
+          "write 4.1 to 2.5 s, doc/output_cost.md); double (Float64) keeps "
+          "every digit for analysis scripts.");
+        prm.declare_entry(
+          "Compression level",
+          "1",
+          dealii::Patterns::Integer(0, 9),
+          "zlib level of the binary arrays: 0 (stored, no compression) to 9 "
+          "(smallest). 1 (default) took a quarter of the time of zlib's "
+          "default 6 on a 2D beam snapshot from rest, for 3 % more bytes; "
+          "the Float64 fields of a developed flow hardly compress at any "
+          "level (3.5 %), and 0 then saves the zlib time "
+          "(doc/output_cost.md).");
+        prm.declare_entry(
           "Slice normal",
           "none",
           dealii::Patterns::Selection("none|x|y|z"),
@@ -136,11 +157,13 @@ namespace fdas
                 "is given but 'Slice normal' is none: set a slice or leave "
                 "'Slice fields' empty");
           }
-        interval        = prm.get_double("Output interval");
-        write_markers   = prm.get_bool("Write markers");
-        format          = VtkXml::parse_format(prm.get("Output format"));
-        write_full_grid = prm.get_bool("Write full grid");
-        slice_position  = prm.get_double("Slice position");
+        interval          = prm.get_double("Output interval");
+        write_markers     = prm.get_bool("Write markers");
+        format            = VtkXml::parse_format(prm.get("Output format"));
+        compression_level = prm.get_integer("Compression level");
+        single            = prm.get("Output precision") == "single";
+        write_full_grid   = prm.get_bool("Write full grid");
+        slice_position    = prm.get_double("Slice position");
         const std::string normal = prm.get("Slice normal");
         slice_axis = (normal == "none" ? -1 : int(normal[0] - 'x'));
         if (slice_axis >= 0 && dim == 2)
@@ -258,8 +281,10 @@ namespace fdas
               << "<?xml version=\"1.0\"?>\n<VTKFile type=\"RectilinearGrid\" version=\"0.1\""
               << VtkXml::file_attributes(format) << ">\n"
               << "<RectilinearGrid WholeExtent=\"" << extent(plo, phi)
-              << "\">\n<Piece Extent=\"" << extent(plo, phi)
-              << "\">\n<Coordinates>\n";
+              << "\">\n";
+            VtkXml::write_time_field(out, sim.time());
+            out << "<Piece Extent=\"" << extent(plo, phi)
+                << "\">\n<Coordinates>\n";
             for (unsigned int d = 0; d < 3; ++d)
               {
                 std::vector<double> x;
@@ -270,7 +295,8 @@ namespace fdas
                     x.push_back(g.origin()[d] + i * g.h());
                 else
                   x.push_back(0);
-                VtkXml::write_data_array(out, format, "", 0, x);
+                VtkXml::write_data_array(
+                  out, format, "", 0, x, compression_level);
               }
             out << "</Coordinates>\n<CellData>\n";
             write_cell_data(fluid, lo, hi, flat_axis >= 0, out);
@@ -314,7 +340,8 @@ namespace fdas
         out << "</PCoordinates>\n<PCellData>\n";
         for (const Field &f : fields(flat_axis >= 0))
           {
-            out << "<PDataArray type=\"Float64\" Name=\"" << f.name << '"';
+            out << "<PDataArray type=\"" << (single ? "Float32" : "Float64")
+                << "\" Name=\"" << f.name << '"';
             if (f.n_components > 1)
               out << " NumberOfComponents=\"" << f.n_components << '"';
             out << "/>\n";
@@ -387,44 +414,81 @@ namespace fdas
                       const bool                            slice,
                       std::ostream                         &out) const
       {
-        constexpr unsigned int nw = (dim == 2 ? 1 : 3);
-        std::vector<double>    v;
-        for (const Field &f : fields(slice))
+        constexpr unsigned int nw   = (dim == 2 ? 1 : 3);
+        const auto             list = fields(slice);
+        // |omega| and lambda_ci from one velocity gradient per cell (its
+        // antisymmetric part is cell_vorticity(), to round-off): one pass of
+        // 30 reads per cell instead of 48 for |omega| and 30 more for
+        // lambda_ci, the largest part of a 3D snapshot (doc/output_cost.md).
+        const bool both =
+          std::any_of(list.begin(),
+                      list.end(),
+                      [](const Field &f) {
+                        return f.kind == Kind::vorticity_magnitude;
+                      }) &&
+          std::any_of(list.begin(), list.end(), [](const Field &f) {
+            return f.kind == Kind::lambda_ci;
+          });
+        std::size_t n_cells = 1;
+        for (unsigned int d = 0; d < dim; ++d)
+          n_cells *= std::max(hi[d] - lo[d], 0);
+        std::vector<double> v, lambda;
+        v.reserve(3 * n_cells);
+        for (const Field &f : list)
           {
             v.clear();
-            for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
-              switch (f.kind)
-                {
-                  case Kind::velocity:
-                    for (unsigned int c = 0; c < 3; ++c)
-                      v.push_back(c < dim ? cell_velocity<dim>(fluid, l, c) :
-                                            0.0);
-                    break;
-                  case Kind::pressure:
-                    v.push_back(fluid.pressure()[fluid.lattice(dim).index(l)]);
-                    break;
-                  case Kind::vorticity:
-                    for (unsigned int k = 0; k < nw; ++k)
-                      v.push_back(cell_vorticity<dim>(fluid, l, k));
-                    break;
-                    case Kind::vorticity_magnitude: {
-                      double w2 = 0;
-                      for (unsigned int k = 0; k < nw; ++k)
-                        {
-                          const double w = cell_vorticity<dim>(fluid, l, k);
-                          w2 += w * w;
-                        }
-                      v.push_back(std::sqrt(w2));
+            if (f.kind == Kind::lambda_ci && both)
+              v.swap(lambda);
+            else
+              for_each_index<dim>(lo, hi, [&](const std::array<int, dim> &l) {
+                switch (f.kind)
+                  {
+                    case Kind::velocity:
+                      for (unsigned int c = 0; c < 3; ++c)
+                        v.push_back(c < dim ? cell_velocity<dim>(fluid, l, c) :
+                                              0.0);
                       break;
-                    }
-                  case Kind::lambda_ci:
-                    v.push_back(swirling_strength<dim>(
-                      cell_velocity_gradient<dim>(fluid, l)));
-                    break;
-                }
-            });
-            VtkXml::write_data_array(
-              out, format, f.name, f.n_components > 1 ? f.n_components : 0, v);
+                    case Kind::pressure:
+                      v.push_back(
+                        fluid.pressure()[fluid.lattice(dim).index(l)]);
+                      break;
+                    case Kind::vorticity:
+                      for (unsigned int k = 0; k < nw; ++k)
+                        v.push_back(cell_vorticity<dim>(fluid, l, k));
+                      break;
+                      case Kind::vorticity_magnitude: {
+                        const auto G  = cell_velocity_gradient<dim>(fluid, l);
+                        double     w2 = 0;
+                        for (unsigned int k = 0; k < nw; ++k)
+                          {
+                            // omega_k = G[j][i] - G[i][j], (i, j, k) cyclic.
+                            const unsigned int i = (dim == 2 ? 0 : (k + 1) % 3),
+                                               j = (dim == 2 ? 1 : (k + 2) % 3);
+                            const double w       = G[j][i] - G[i][j];
+                            w2 += w * w;
+                          }
+                        v.push_back(std::sqrt(w2));
+                        if (both)
+                          lambda.push_back(swirling_strength<dim>(G));
+                        break;
+                      }
+                    case Kind::lambda_ci:
+                      v.push_back(swirling_strength<dim>(
+                        cell_velocity_gradient<dim>(fluid, l)));
+                      break;
+                  }
+              });
+            const unsigned int nc = f.n_components > 1 ? f.n_components : 0;
+            if (single)
+              VtkXml::write_data_array(out,
+                                       format,
+                                       f.name,
+                                       nc,
+                                       std::vector<float>(v.begin(), v.end()),
+                                       compression_level);
+            else
+              VtkXml::write_data_array(
+                out, format, f.name, nc, v, compression_level);
           }
       }
 
@@ -473,17 +537,24 @@ namespace fdas
           m << std::setprecision(10)
             << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\""
             << VtkXml::file_attributes(format) << ">\n"
-            << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n
-            << "\" NumberOfCells=\"" << n << "\">\n<Points>\n";
-          VtkXml::write_data_array(m, format, "", 3, x);
+            << "<UnstructuredGrid>\n";
+          VtkXml::write_time_field(m, sim.time());
+          m << "<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n
+            << "\">\n<Points>\n";
+          VtkXml::write_data_array(m, format, "", 3, x, compression_level);
           m << "</Points>\n<Cells>\n";
-          VtkXml::write_data_array(m, format, "connectivity", 0, connectivity);
-          VtkXml::write_data_array(m, format, "offsets", 0, offsets);
-          VtkXml::write_data_array(m, format, "types", 0, types);
+          VtkXml::write_data_array(
+            m, format, "connectivity", 0, connectivity, compression_level);
+          VtkXml::write_data_array(
+            m, format, "offsets", 0, offsets, compression_level);
+          VtkXml::write_data_array(
+            m, format, "types", 0, types, compression_level);
           m << "</Cells>\n<PointData>\n";
-          VtkXml::write_data_array(m, format, "JxW", 0, jxw);
-          VtkXml::write_data_array(m, format, "multiplier", 3, lambda);
-          VtkXml::write_data_array(m, format, "body", 0, body);
+          VtkXml::write_data_array(m, format, "JxW", 0, jxw, compression_level);
+          VtkXml::write_data_array(
+            m, format, "multiplier", 3, lambda, compression_level);
+          VtkXml::write_data_array(
+            m, format, "body", 0, body, compression_level);
           m << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
         }
         if (rank != 0)
@@ -544,7 +615,9 @@ namespace fdas
 
       std::vector<std::string> grid_fields, slice_fields;
       bool                     write_markers = true, write_full_grid = true;
-      VtkXml::Format           format = VtkXml::Format::binary;
+      VtkXml::Format           format            = VtkXml::Format::binary;
+      int                      compression_level = 1;
+      bool                     single            = false;
       // Slice: the axis (-1: none), the position and the layer of cells.
       int                                         slice_axis     = -1;
       double                                      slice_position = 0;
