@@ -700,7 +700,7 @@ namespace fdas
   void
   Simulator<dim>::load_checkpoint()
   {
-    TimerOutput::Scope t(timer, "checkpoint");
+    TimerOutput::Scope t(timer, "resume");
     std::istringstream state(
       Checkpoint::read_state(mpi_communicator, resume_directory));
     InputArchive                    ar(state);
