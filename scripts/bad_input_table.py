@@ -27,7 +27,9 @@ def render():
             for line in f:
                 m = LINE.match(line.rstrip("\n"))
                 if m and m.group(2) != "0":
-                    msg = m.group(3).replace("|", "\\|").strip()
+                    # '|' ends a cell, '<' would start an HTML tag.
+                    msg = m.group(3).replace("|", "\\|").replace("<", "\\<")
+                    msg = msg.strip()
                     msg = re.sub(r"^fdas: ", "", msg)
                     rows.append((test, m.group(1), CODES.get(m.group(2),
                                                              m.group(2)), msg))
@@ -36,7 +38,11 @@ def render():
          "tests (a ctest, `bad_input_doc_current`, keeps it current). Each case is a "
          "mistaken scene run in-process; the tests check the exit code, that the "
          "message is one line naming the parameter, and that no output was written "
-         "(README.md, \"Running a scene\"). %d cases." % len(rows), "",
+         "(README.md, \"Running a scene\"). Where a message lists the names of a "
+         "plugin registry, the table shows `<registered ...>`: the test checks that "
+         "the list is exactly the registry's and logs this in its place, so that a "
+         "new plugin changes no expected output (`fdas --print-parameters` shows "
+         "the names). %d cases." % len(rows), "",
          "| test | case | exit | message |", "|---|---|---|---|"]
     L += ["| %s | %s | %s | %s |" % r for r in rows]
     return "\n".join(L) + "\n"

@@ -3,6 +3,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <fdas/core/command_line.h>
+#include <fdas/solid/geometry/interface.h>
 
 #include <filesystem>
 #include <fstream>
@@ -41,12 +42,18 @@ end
 )";
 
   void
-  expect_input_error(const std::string &name,
-                     const std::string &prm_text,
-                     const std::string &must_contain)
+  expect_input_error(
+    const std::string                                     &name,
+    const std::string                                     &prm_text,
+    const std::string                                     &must_contain,
+    const std::function<std::string(const std::string &)> &shown = {})
   {
-    ::expect_input_error(
-      name, prm_text, must_contain, "bad-input-output", "bad_input_case.prm");
+    ::expect_input_error(name,
+                         prm_text,
+                         must_contain,
+                         "bad-input-output",
+                         "bad_input_case.prm",
+                         shown);
   }
 } // namespace
 
@@ -71,7 +78,17 @@ main(int argc, char **argv)
     "unknown plugin name",
     base_2d + "subsection Solid\n subsection Geometry\n  set Model name = "
               "sphere\n end\nend\n",
-    "sphere");
+    "sphere",
+    // The valid names are the registry's, whatever plugins it holds.
+    [](const std::string &message) {
+      return replace_registered_names(
+        "unknown plugin name",
+        message,
+        "[Selection ",
+        fdas::PluginRegistry<fdas::Geometry::Interface<2>>::pattern_string(),
+        " ]",
+        "registered geometries");
+    });
   expect_input_error(
     "missing mesh file",
     base_2d + "subsection Solid\n subsection Geometry\n  set Model name = mesh "

@@ -2,6 +2,7 @@
 // the fix; a too large time step stops the first step with a NumericalError
 // naming step, time, CFL and the remedy. Each message is logged.
 #include <fdas/core/input_error.h>
+#include <fdas/coupling/delta_kernel.h>
 #include <fdas/coupling/kernel_interpolation.h>
 
 #include "../tests/fluid_common.h"
@@ -14,9 +15,12 @@ namespace
   const std::string tg_start =
     "subsection Fluid\n set FFTW planning = estimate\n";
 
+  /// Expects f() to throw an Error and logs its message as @p shown makes it.
   template <class Error>
   void
-  expect(const std::string &what, const std::function<void()> &f)
+  expect(const std::string                                     &what,
+         const std::function<void()>                           &f,
+         const std::function<std::string(const std::string &)> &shown = {})
   {
     try
       {
@@ -25,7 +29,8 @@ namespace
       }
     catch (const Error &e)
       {
-        deallog << what << ":" << std::endl << "  " << e.what() << std::endl;
+        const std::string message = shown ? shown(e.what()) : e.what();
+        deallog << what << ":" << std::endl << "  " << message << std::endl;
         check(true, what + " throws the expected error type");
       }
     catch (const std::exception &e)
@@ -68,10 +73,22 @@ main(int argc, char **argv)
       " subsection Boundary y-\n  set Type = velocity\n  set Velocity = sin(; 0\n end\n"
       " subsection Boundary y+\n  set Type = velocity\n end\nend\n");
   });
-  expect<fdas::InputError>("unknown delta kernel", [] {
-    fdas::Coupling::KernelInterpolation<2> k;
-    k.select_kernel("Peskin 6-point");
-  });
+  expect<fdas::InputError>(
+    "unknown delta kernel",
+    [] {
+      fdas::Coupling::KernelInterpolation<2> k;
+      k.select_kernel("Peskin 6-point");
+    },
+    // The valid names are the registry's, whatever kernels it holds.
+    [](const std::string &message) {
+      return replace_registered_names(
+        "unknown delta kernel",
+        message,
+        "valid names are: ",
+        fdas::PluginRegistry<fdas::Coupling::DeltaKernel<2>>::pattern_string(),
+        "",
+        "registered delta kernels");
+    });
   expect<fdas::NumericalError>("time step above the stability bound", [] {
     auto s = make_solver<2>(
       tg_start +

@@ -55,4 +55,33 @@ check(const bool ok, const std::string &name, const std::string &detail = "")
     }
 }
 
+/// @p text with the list of plugin names @p names ('|'-separated, as
+/// PluginRegistry::pattern_string() gives them) replaced by "<@p what>": an
+/// expected output quoting a registry's list would change with every new
+/// plugin. Checks (as @p name) that the text lists exactly these names,
+/// between @p before and @p after (an empty @p after: at the end of the text).
+inline std::string
+replace_registered_names(const std::string &name,
+                         const std::string &text,
+                         const std::string &before,
+                         const std::string &names,
+                         const std::string &after,
+                         const std::string &what)
+{
+  const std::string list = before + names + after;
+  const auto        at =
+    after.empty() ?
+             (text.size() >= list.size() &&
+           text.compare(text.size() - list.size(), list.size(), list) == 0 ?
+                text.size() - list.size() :
+                std::string::npos) :
+             text.find(list);
+  const bool ok = !names.empty() && at != std::string::npos;
+  check(ok, name + ": the message lists exactly the " + what, text);
+  if (!ok)
+    return text;
+  return text.substr(0, at) + before + "<" + what + ">" + after +
+         text.substr(at + list.size());
+}
+
 #endif
