@@ -72,6 +72,18 @@ target_compile_definitions(fdas_lib PUBLIC FDAS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
 # relies on them, so keep them and silence the message (also in the tests).
 target_compile_definitions(fdas_lib PUBLIC BOOST_BIND_GLOBAL_PLACEHOLDERS)
 
+# The parameter reference, doc/parameters.md in the build tree: written from
+# `fdas --print-parameters 2` and `3` whenever fdas changes, so it is never out
+# of date and a new plugin touches no committed file.
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/doc/parameters.md
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/generate_parameter_doc.py
+          --fdas $<TARGET_FILE:fdas> --output ${CMAKE_BINARY_DIR}/doc/parameters.md
+  DEPENDS fdas fdas_lib ${CMAKE_SOURCE_DIR}/scripts/generate_parameter_doc.py
+  COMMENT "Writing the parameter reference doc/parameters.md"
+  VERBATIM)
+add_custom_target(parameters-doc ALL DEPENDS ${CMAKE_BINARY_DIR}/doc/parameters.md)
+
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(benchmarks)

@@ -13,10 +13,11 @@ set(NUMDIFF_EXECUTABLE ${CMAKE_SOURCE_DIR}/scripts/numdiff-tolerances
     CACHE FILEPATH "numdiff with the tolerances of tests/NAME.numdiff" FORCE)
 deal_ii_pickup_tests()
 
-# doc/parameters.md must match what the code declares.
-add_test(NAME parameters_doc_current
-  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/generate_parameter_doc.py
-          --check --fdas $<TARGET_FILE:fdas> --output ${CMAKE_SOURCE_DIR}/doc/parameters.md)
+# The parameter reference that the build writes (build/doc/parameters.md):
+# both listings valid scenes, every entry documented, every registered plugin in it.
+add_test(NAME parameters_doc
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/parameters_doc.py
+          $<TARGET_FILE:fdas> ${CMAKE_CURRENT_BINARY_DIR}/parameters-doc-work)
 
 # A test and its mpirun=2 and mpirun=3 variants share one executable, and deal.II's
 # run_test.cmake may relink it at the start of either (its interrupt guard):

@@ -160,6 +160,10 @@ namespace fdas
       Simulator<dim>::declare_parameters(prm, n_rigid_bodies, n_solids);
       if (!file.empty())
         prm.parse_input(file);
+      else
+        // The listing of the 3D defaults is a 3D scene (the declared
+        // default dimension is 2).
+        prm.set("Dimension", std::to_string(dim));
       if (root)
         {
           out << "# fdas: every parameter of a " << dim
