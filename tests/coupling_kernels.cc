@@ -176,9 +176,6 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   InitLog                          log;
-  deallog << "registered kernels: "
-          << PluginRegistry<Coupling::DeltaKernel<2>>::pattern_string()
-          << std::endl;
   for (const std::string name :
        {"linear hat", "smoothed 2-point", "Peskin 4-point"})
     {
