@@ -534,20 +534,6 @@ namespace fdas
     }
 
 
-    template <int dim>
-    unsigned int
-    MarkerExchange<dim>::n_partners() const
-    {
-      std::vector<int> r;
-      for (const Link &l : send_links)
-        r.push_back(l.rank);
-      for (const Link &l : recv_links)
-        r.push_back(l.rank);
-      std::sort(r.begin(), r.end());
-      r.erase(std::unique(r.begin(), r.end()), r.end());
-      return r.size() - std::count(r.begin(), r.end(), this_rank);
-    }
-
     template class MarkerExchange<2>;
     template class MarkerExchange<3>;
   } // namespace Coupling

@@ -133,7 +133,6 @@ namespace fdas
           ilu->initialize(A);
           preconditioner = std::move(ilu);
         }
-      ++n_setups;
       prepared = true;
       setup_time += timer.wall_time();
     }
@@ -194,7 +193,6 @@ namespace fdas
             }
           n_iterations += control.last_step();
         }
-      ++n_solves;
       solve_time += timer.wall_time();
     }
   } // namespace Solid

@@ -169,13 +169,6 @@ namespace fdas
         return n_global_markers;
       }
 
-      /// Registry name of the delta kernel in use.
-      const std::string &
-      kernel_name() const
-      {
-        return kernel;
-      }
-
       /// Wall time and calls of the marker exchange (reinit), interpolation
       /// and spreading of all this body's markers so far.
       virtual typename MarkerExchange<dim>::Timing

@@ -35,7 +35,7 @@ namespace fdas
     {
     public:
       /// Wall seconds (exchange included) and call counts, summed since
-      /// construction or reset_timing().
+      /// construction.
       struct Timing
       {
         /// reinit(): search, position exchange, weights.
@@ -142,22 +142,11 @@ namespace fdas
         return n_sent;
       }
 
-      /// Number of other ranks this rank exchanges marker data with.
-      unsigned int
-      n_partners() const;
-
       /// The accumulated wall times.
       const Timing &
       timing() const
       {
         return times;
-      }
-
-      /// Sets the wall times and call counts to zero.
-      void
-      reset_timing()
-      {
-        times = Timing();
       }
 
     private:

@@ -87,8 +87,8 @@ namespace fdas
 
       /// Wall time of set_matrix() calls and of solve() calls so far.
       double setup_time = 0, solve_time = 0;
-      /// Number of set_matrix() and solve() calls, and of Krylov iterations.
-      unsigned int n_setups = 0, n_solves = 0, n_iterations = 0;
+      /// Number of Krylov iterations.
+      unsigned int n_iterations = 0;
       /// 'direct' on one rank: factorizations by Cholesky and by LU.
       unsigned int n_cholesky = 0, n_lu = 0;
 

@@ -62,13 +62,6 @@ namespace fdas
         return body_force || !tractions.empty();
       }
 
-      /// True if a follower pressure is given.
-      bool
-      has_follower_pressure() const
-      {
-        return !pressures.empty();
-      }
-
       /// Adds the body force and dead tractions at time @p t to @p load
       /// (constrained rows get nothing).
       void

@@ -99,13 +99,6 @@ namespace fdas
         return tangent_update;
       }
 
-      /// Forgets the reused tangent (the matrix changed, e.g. a new dt).
-      void
-      invalidate_tangent()
-      {
-        have_tangent = false;
-      }
-
       /// Sum of the iterations of all solve() calls.
       unsigned int total_iterations = 0;
       /// Number of tangents built.

@@ -183,13 +183,6 @@ namespace fdas
         return fa_gauss;
       }
 
-      /// Fa at the cell centres (index: active cell index).
-      const std::vector<Actuation::ActiveStrainValue<dim>> &
-      active_strain_at_centers() const
-      {
-        return fa_center;
-      }
-
       /// First Piola stress of both energy parts at one point (for output
       /// and diagnostics, not for the selectively integrated residual).
       dealii::Tensor<2, dim>
