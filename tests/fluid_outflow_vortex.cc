@@ -3,11 +3,13 @@
 // boxes overlap), in which nothing reaches the outflow face before the end:
 //  (a) Wake: channel [0, 10] x [0, 4.1], no-slip walls, inflow the parabolic
 //      profile (mean 1) with a 90 % Gaussian deficit at mid-height, fluttered
-//      by v = 0.02 sin(2 t), Re = 200, h = 0.1, dt = 0.02, T = 40. The sheared
+//      by v = 0.02 sin(2 t), Re = 200, h = 0.1, dt = 0.02, T = 20. The sheared
 //      outflow is what made Turek-Hron CFD3 blow up: with the zero-gradient
 //      outflow alone (no convective term on the face) the face velocity
 //      grows to 2.1 by t = 10 and the run stops there with a NumericalError
-//      (CFL above the bound; measured). Asserted: it reaches T, the
+//      (CFL above the bound; measured), so T = 20 (twice that) tells the two
+//      apart; up to T = 40 the convective outflow kept max |u| on the face at
+//      1.1 and the difference below 0.0015. Asserted: it reaches T, the
 //      largest velocity on the outflow face stays below 1.6 (the inflow peak
 //      is 1.5), and the velocity in x < 8 differs from the long box by less
 //      than 0.01.
@@ -15,12 +17,14 @@
 //      [0, 6] x [-2, 2] plus a shielded vortex psi = A exp(-r^2 / rc^2),
 //      rc = 0.5, centre (4, 0), peak swirl 1.5, so that part of the outflow
 //      face has backflow (u = -0.5) while it leaves; Re = 100, h = 1/16,
-//      dt = 0.005, T = 6. Asserted: in x < 5 (upstream of the face by 2 rc)
-//      the velocity differs from the long box by less than 0.1 at every
-//      sampled time, and the perturbation energy left at T is below 1 % of
-//      the initial one. (Near the face the difference reaches 0.7 while the
-//      vortex crosses it: p = 0 on the face is a local condition.) The
-//      zero-gradient outflow alone passes (b) as well (0.053, 2.3e-6).
+//      dt = 0.005, T = 4 (the vortex has left: the difference peaks at
+//      t = 2.5, the energy is below 1 % from t = 3.5). Asserted: in x < 5
+//      (upstream of the face by 2 rc) the velocity differs from the long box by
+//      less than 0.1 at every sampled time, and the perturbation energy left at
+//      T is below 1 % of the initial one. (Near the face the difference reaches
+//      0.7 while the vortex crosses it: p = 0 on the face is a local
+//      condition.) The zero-gradient outflow alone passes (b) as well (0.053,
+//      and 2.3e-6 at t = 6).
 #include <fdas/core/input_error.h>
 
 #include <cmath>
@@ -116,7 +120,7 @@ namespace
     double max_face = 0, max_diff = 0;
     try
       {
-        for (unsigned int k = 1; k <= 4; ++k)
+        for (unsigned int k = 1; k <= 2; ++k)
           {
             while (s->time() < 10.0 * k - 1e-9)
               {
@@ -137,7 +141,7 @@ namespace
         reached = false;
         deallog << "wake: " << e.what() << std::endl;
       }
-    check(reached, "wake: the run reaches T = 40");
+    check(reached, "wake: the run reaches T = 20");
     check(reached && max_face < 1.6,
           "wake: max |u| on the outflow face below 1.6",
           std::to_string(max_face));
@@ -171,7 +175,7 @@ namespace
     const Point<2> stream(1, 0);
     const double   e0       = compare(*s, *l, 5, stream).second;
     double         max_diff = 0, energy = e0;
-    for (unsigned int k = 1; k <= 12; ++k)
+    for (unsigned int k = 1; k <= 8; ++k)
       {
         while (s->time() < 0.5 * k - 1e-9)
           {
@@ -191,7 +195,7 @@ namespace
           "vortex: difference from the long box in x < 5 below 0.1",
           std::to_string(max_diff));
     check(energy < 0.01 * e0,
-          "vortex: perturbation energy at T = 6 below 1 % of the initial");
+          "vortex: perturbation energy at T = 4 below 1 % of the initial");
   }
 } // namespace
 
