@@ -21,7 +21,9 @@ add_test(NAME parameters_doc
 
 # A test and its mpirun=2 and mpirun=3 variants share one executable, and deal.II's
 # run_test.cmake may relink it at the start of either (its interrupt guard):
-# never run the two at the same time ("Text file busy").
+# never run the two at the same time ("Text file busy"). An mpirun=N variant also
+# holds N of ctest's slots (PROCESSORS): its ranks wait for each other, and a rank
+# that shares a core with another test waits for that test's time slices too.
 file(GLOB _mpi_outputs RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/*.mpirun=[23].output)
 foreach(_output ${_mpi_outputs})
@@ -32,6 +34,10 @@ foreach(_output ${_mpi_outputs})
       set_tests_properties(tests/${_name}.${_build}
                            tests/${_name}.mpirun=${_np}.${_build}
                            PROPERTIES RESOURCE_LOCK ${_name})
+    endif()
+    if(TEST tests/${_name}.mpirun=${_np}.${_build})
+      set_tests_properties(tests/${_name}.mpirun=${_np}.${_build}
+                           PROPERTIES PROCESSORS ${_np})
     endif()
   endforeach()
 endforeach()
