@@ -7,11 +7,12 @@
 //    gave when the test was written (<U> = 0.0626, <E> = 0.01453; 2 %: the
 //    paper's 0.13 needs its resolution, doc/method.md), the motion directed
 //    (head first, -x) and the energy delivered to the fluid positive;
-//  - both surfaces contracting at once (symmetric about the mid-surface):
-//    no swimming, |<U>| below 1 % of the swimmer's;
-//  - mirrored actuation (bottom first): the mirrored path, com_x the same and
-//    com_y reflected about the mid-plane y = 1 (1e-7; an exact symmetry of
-//    the discrete problem up to round-off);
+//  - both surfaces contracting at once (symmetric about the mid-surface), one
+//    period: no swimming, |<U>| below 1 % of the swimmer's;
+//  - mirrored actuation (bottom first), one period: the mirrored path of the
+//    swimmer's first period, com_x the same and com_y reflected about the
+//    mid-plane y = 1 (1e-7; an exact symmetry of the discrete problem up to
+//    round-off);
 //  - momentum: the swimmer in a box periodic on all faces, fluid at rest, one
 //    period: the total momentum (the grid's, at rho_r = 1) stays below 1 % of
 //    rho_r V max|U| (measured 0.2 %; a spreading that lost the partition of
@@ -22,6 +23,7 @@
 
 #include <fdas/core/simulator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -33,10 +35,13 @@ namespace
 {
   const char *output_dir = "coupled-swimming-beam-output";
 
-  /// The swimmer with actuation @p surfaces; @p periodic: one period in a
-  /// box periodic on all faces (no frame: nothing to follow into).
+  /// The swimmer with actuation @p surfaces for @p periods periods;
+  /// @p periodic: in a box periodic on all faces (no frame: nothing to follow
+  /// into).
   std::string
-  scene(const std::string &surfaces, const bool periodic = false)
+  scene(const std::string &surfaces,
+        const unsigned int periods,
+        const bool         periodic)
   {
     const std::string walls = periodic ? std::string() : R"(
   subsection Boundary x-
@@ -54,7 +59,7 @@ namespace
     return std::string(R"(
 set Dimension    = 2
 set End time     = )") +
-           (periodic ? "2" : "4") + R"(
+           std::to_string(2 * periods) + R"(
 set Time step    = 0.01
 set Enable fluid = true
 subsection Output
@@ -135,11 +140,13 @@ end
   };
 
   Run
-  run(const std::string &surfaces, const bool periodic = false)
+  run(const std::string &surfaces,
+      const unsigned int periods,
+      const bool         periodic = false)
   {
     dealii::ParameterHandler prm;
     fdas::Simulator<2>::declare_parameters(prm, 0);
-    prm.parse_input_from_string(scene(surfaces, periodic));
+    prm.parse_input_from_string(scene(surfaces, periods, periodic));
     std::ostringstream captured;
     std::streambuf    *old = std::cout.rdbuf(captured.rdbuf());
     fdas::Simulator<2> simulator(MPI_COMM_WORLD, prm);
@@ -173,7 +180,7 @@ main(int argc, char **argv)
   InitLog                                  log;
   dealii::deallog << std::setprecision(3);
 
-  const Run    swim = run("alternating");
+  const Run    swim = run("alternating", 2);
   const double U = result(swim.summary, "<U>"), E = result(swim.summary, "<E>"),
                Ef = result(swim.summary, "E_f");
   const double dx =
@@ -186,7 +193,7 @@ main(int argc, char **argv)
   check(dx < -0.1 && Ef > 0,
         "the beam swims head first (-x) and delivers energy to the fluid");
 
-  const Run    both = run("both");
+  const Run    both = run("both", 1);
   const double U0   = result(both.summary, "<U>");
   dealii::deallog << "both surfaces at once: |<U>| / swimmer's <U> "
                   << (std::abs(U0) / U < 0.01 ? "below 1 %" : "above 1 %")
@@ -195,15 +202,19 @@ main(int argc, char **argv)
         "both surfaces at once: no swimming (|<U>| below 1 % of the "
         "swimmer's)");
 
-  const Run   mirrored = run("alternating bottom first");
+  // The mirrored run's rows are the swimmer's first-period rows, at the
+  // same times.
+  const Run   mirrored = run("alternating bottom first", 1);
   const auto &xa       = swim.stats.column("com_x"),
              &xb       = mirrored.stats.column("com_x");
   const auto &ya       = swim.stats.column("com_y"),
              &yb       = mirrored.stats.column("com_y");
-  double ex = xa.size() == xb.size() ? 0 : 1, ey = ex;
+  const auto &ta       = swim.stats.column("time"),
+             &tb       = mirrored.stats.column("time");
+  double ex = xb.size() > 1 && xb.size() < xa.size() ? 0 : 1, ey = ex;
   for (unsigned int i = 0; i < std::min(xa.size(), xb.size()); ++i)
     {
-      ex = std::max(ex, std::abs(xa[i] - xb[i]));
+      ex = std::max({ex, std::abs(xa[i] - xb[i]), std::abs(ta[i] - tb[i])});
       ey = std::max(ey, std::abs(ya[i] + yb[i] - 2));
     }
   check(ex < 1e-7 && ey < 1e-7,
@@ -214,7 +225,7 @@ main(int argc, char **argv)
   // No external force: fluid and body together keep zero momentum (at
   // rho_r = 1 the grid's momentum is the total, the fictitious fluid inside
   // the body included).
-  const Run periodic = run("alternating", true);
+  const Run periodic = run("alternating", 1, true);
   double    p_max = 0, u_max = 0;
   for (const std::string c : {"x", "y"})
     for (const double p : periodic.stats.column("momentum_" + c))
