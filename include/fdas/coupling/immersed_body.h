@@ -179,13 +179,6 @@ namespace fdas
       virtual void
       load_checkpoint(InputArchive &ar);
 
-      /// Registry name of the delta kernel in use.
-      const std::string &
-      kernel_name() const
-      {
-        return kernel;
-      }
-
       /// Wall time and calls of the marker exchange (reinit), interpolation
       /// and spreading of all this body's markers so far.
       virtual typename MarkerExchange<dim>::Timing
