@@ -1311,18 +1311,6 @@ namespace fdas
 
 
     template <int dim>
-    bool
-    SolidBody<dim>::is_held(
-      const std::array<types::global_dof_index, dim> &dofs) const
-    {
-      for (const auto dof : dofs)
-        if (constraints.is_constrained(dof))
-          return true;
-      return false;
-    }
-
-
-    template <int dim>
     Tensor<1, dim>
     SolidBody<dim>::center_of_mass() const
     {

@@ -133,12 +133,6 @@ namespace fdas
     {
       return output_dir;
     }
-    /// Rank 0's terminal stream (silent in quiet mode).
-    const dealii::ConditionalOStream &
-    terminal() const
-    {
-      return pcout;
-    }
     /// The communicator.
     MPI_Comm
     communicator() const

@@ -277,11 +277,6 @@ namespace fdas
       void
       vertex_weights(std::vector<double> &w) const;
 
-      /// True if the vertex dofs @p dofs are held (clamped or prescribed).
-      bool
-      is_held(
-        const std::array<dealii::types::global_dof_index, dim> &dofs) const;
-
       /**
        * A check of the tangent: || K(u) v - (R(u + e v) - R(u - e v)) / (2 e)
        * || / || K(u) v || at the current displacement u, with the terms of
