@@ -105,3 +105,15 @@ def machine():
         return "%s, %s vCPU" % (model[0] if model else "?", cpus[0] if cpus else "?")
     except Exception:
         return "unknown"
+
+
+def write_doc(lines, doc, discussion):
+    """Writes the generated lines to doc/..., followed by the hand-written reading
+    benchmarks/DISCUSSION (if it exists)."""
+    disc = os.path.join(ROOT, "benchmarks", discussion)
+    if os.path.exists(disc):
+        with open(disc) as f:
+            lines = lines + [f.read().rstrip(), ""]
+    with open(doc, "w") as f:
+        f.write("\n".join(lines))
+    print("%s: wrote %s" % (os.path.basename(discussion).replace("_discussion.md", ""), doc))

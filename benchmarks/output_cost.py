@@ -52,7 +52,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                 "scripts"))
 from coupled_step_cost import parse  # noqa: E402
-from fdas_bench_common import ROOT, SCRATCH, git_commit, machine, set_entry  # noqa: E402
+from fdas_bench_common import ROOT, SCRATCH, git_commit, machine, set_entry, write_doc  # noqa: E402
 from swimming_sweep import override_block  # noqa: E402
 
 DOC = os.path.join(ROOT, "doc", "output_cost.md")
@@ -310,13 +310,7 @@ def render(zrows=None):
                 name, raw, lv["0"][0], lv["0"][1], lv["1"][0], lv["1"][1], lv["6"][0],
                 lv["6"][1]))
         L.append("")
-    disc = os.path.join(ROOT, "benchmarks", "output_cost_discussion.md")
-    if os.path.exists(disc):
-        with open(disc) as f:
-            L += [f.read().rstrip(), ""]
-    with open(DOC, "w") as f:
-        f.write("\n".join(L))
-    print("output_cost: wrote %s" % DOC)
+    write_doc(L, DOC, "output_cost_discussion.md")
 
 
 def main():

@@ -36,7 +36,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from coupled_step_cost import parse  # noqa: E402
-from fdas_bench_common import ROOT, SCRATCH, git_commit, machine, set_entry  # noqa: E402
+from fdas_bench_common import ROOT, SCRATCH, git_commit, machine, set_entry, write_doc  # noqa: E402
 from swimming_sweep import override_block  # noqa: E402
 
 DOC = os.path.join(ROOT, "doc", "swimming_3d_performance.md")
@@ -242,13 +242,7 @@ def render():
         L.append("**Memory: under 4 GiB: %s** (largest maximum RSS of all runs %.2f GiB)." % (
             "met" if rss < 4 else "missed", rss))
         L.append("")
-    disc = os.path.join(ROOT, "benchmarks", "swimming_3d_performance_discussion.md")
-    if os.path.exists(disc):
-        with open(disc) as f:
-            L += [f.read().rstrip(), ""]
-    with open(DOC, "w") as f:
-        f.write("\n".join(L))
-    print("swimming_3d_performance: wrote %s" % DOC)
+    write_doc(L, DOC, "swimming_3d_performance_discussion.md")
 
 
 def main():
