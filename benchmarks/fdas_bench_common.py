@@ -35,6 +35,14 @@ def run_fdas_timed(prm_text, tag, ranks=1, extra_env=None, ok_codes=(0,)):
     process tree), stdout text, exit code); raises unless the exit code is in ok_codes
     (fdas: 1 input error, 2 numerical failure, 4 a 'check:' tolerance of the scene's
     reference comparison failed, with the result lines complete)."""
+    wall, usage, out, code = run_fdas_usage(prm_text, tag, ranks, extra_env, ok_codes)
+    return wall, usage.ru_utime + usage.ru_stime, out, code
+
+
+def run_fdas_usage(prm_text, tag, ranks=1, extra_env=None, ok_codes=(0,)):
+    """As run_fdas_timed, but returns the child's resource usage (os.wait4) in place of
+    the CPU seconds: ru_maxrss is the peak resident set (kB) of the largest process
+    (one rank under mpirun)."""
     os.makedirs(SCRATCH, exist_ok=True)
     outdir = os.path.join(SCRATCH, tag + "-out")
     prm_text = set_entry(prm_text, "Directory", outdir)
@@ -58,12 +66,11 @@ def run_fdas_timed(prm_text, tag, ranks=1, extra_env=None, ok_codes=(0,)):
         _, status, usage = os.wait4(p.pid, 0)
     wall = time.perf_counter() - t0
     p.returncode = os.waitstatus_to_exitcode(status)
-    cpu = usage.ru_utime + usage.ru_stime
     with open(log) as f:
         out = f.read()
     if p.returncode not in ok_codes:
         raise RuntimeError("fdas failed (%d) for %s:\n%s" % (p.returncode, tag, out[-3000:]))
-    return wall, cpu, out, p.returncode
+    return wall, usage, out, p.returncode
 
 
 def git_commit():

@@ -1,21 +1,22 @@
 #!/bin/sh
 # Coarse runs of the paper's 3D swimmers in fluid (prm/paper/fig10_plate_
-# undulation.prm, fig12_jellyfish_bell.prm, fig15_ephyra_radial_azimuthal.prm)
+# undulation.prm, fig12_jellyfish_bell.prm, fig15_ephyra_radial_azimuthal.prm,
+# fig15_ephyra_radial_only.prm)
 # and their ParaView pictures in doc/figures (doc/rendering.md):
 #   plate:  grid 128 x 128 x 32 (h = 0.0219; the paper's 256 x 256 x 64),
 #           the paper's solid 84 x 3 x 21, to t = 1 (one stroke);
 #   bell:   h = 1/20 (the file's 1/40), 3 refinements, 2 layers, to t = 2
 #           (one period; the file runs 5);
-#   ephyra: h = 1/20, 1 refinement, to t = 2 (one period).
-# Usage: benchmarks/render_3d_scenes.sh WORKDIR [plate] [bell] [ephyra]
-#   (all three by default; FDAS=binary, default build/fdas; RENDER_ONLY=1
+#   ephyra, ephyra-radial: h = 1/20, 1 refinement, to t = 2 (one period).
+# Usage: benchmarks/render_3d_scenes.sh WORKDIR [plate] [bell] [ephyra] [ephyra-radial]
+#   (all four by default; FDAS=binary, default build/fdas; RENDER_ONLY=1
 #   renders existing runs again, RUN_ONLY=1 only runs). The runs took 5.9, 3.1
 #   and 2.5 CPU minutes (doc/rendering.md).
 set -e
 cd "$(dirname "$0")/.."
-WORK=${1:?usage: benchmarks/render_3d_scenes.sh WORKDIR [plate] [bell] [ephyra]}
+WORK=${1:?usage: benchmarks/render_3d_scenes.sh WORKDIR [plate] [bell] [ephyra] [ephyra-radial]}
 shift
-[ $# -gt 0 ] || set -- plate bell ephyra
+[ $# -gt 0 ] || set -- plate bell ephyra ephyra-radial
 FDAS=${FDAS:-build/fdas}
 R="render scripts/render_3d_swimmer.py"
 FIG=doc/figures
@@ -96,7 +97,25 @@ end"
     $R --output-dir "$WORK/ephyra/out" --scene ephyra --layout 3d \
       --time 0.5,1,1.5,2 --columns 2 --edges --size 700x450 \
       --png $FIG/fig15_ephyra_radial_azimuthal_coarse.png ;;
-  *) echo "render_3d_scenes.sh: unknown scene '$scene' (plate, bell, ephyra)"
+  ephyra-radial)
+    run ephyra-radial prm/paper/fig15_ephyra_radial_only.prm "set End time = 2
+$SOLID_EVERY_STEP
+subsection Solid
+  subsection Geometry
+    subsection ephyra
+      set Global refinements = 1
+    end
+  end
+end
+subsection Fluid
+  subsection Grid
+    set Cells along x = 50
+  end
+end"
+    $R --output-dir "$WORK/ephyra-radial/out" --scene ephyra --layout 3d \
+      --time 0.5,1,1.5,2 --columns 2 --edges --size 700x450 \
+      --png $FIG/fig15_ephyra_radial_only_coarse.png ;;
+  *) echo "render_3d_scenes.sh: unknown scene '$scene' (plate, bell, ephyra, ephyra-radial)"
      exit 1 ;;
   esac
 done

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <sys/resource.h>
 
 #include "input_error_checks.h"
 #include "tests.h"
@@ -62,6 +63,16 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   InitLog                                  log;
+  // The cases of meshes too large for the machine must stop before they
+  // allocate; should the check regress, an allocation fails here at 8 GB
+  // instead of the machine running out of memory. (Not under
+  // AddressSanitizer, whose shadow memory alone exceeds any such limit.)
+#ifndef __SANITIZE_ADDRESS__
+  {
+    const rlimit limit{rlim_t(8) << 30, rlim_t(8) << 30};
+    setrlimit(RLIMIT_AS, &limit);
+  }
+#endif
 
   expect_input_error("unknown parameter",
                      base_2d + "set Time stepp = 0.1\n" + box_2d,
@@ -182,6 +193,22 @@ end
           "actuation expression syntax error: nothing else on std::cerr",
           stray.str());
   }
+
+  // 1e10 cells: refused before the mesh is built (it would end in a bare
+  // std::bad_alloc), naming the geometry's parameters and the solver that
+  // needs less. The message ends with this machine's free memory, which is
+  // not logged.
+  expect_input_error(
+    "solid mesh larger than the machine",
+    base_2d + box_2d +
+      "subsection Solid\n subsection Geometry\n  subsection box\n"
+      "   set Cells along length = 100000\n"
+      "   set Cells across thickness = 100000\n  end\n end\nend\n",
+    "parameter 'Solid/Geometry/box': the mesh of 10000000000 cells "
+    "('Cells along length', 'Cells across thickness') needs about",
+    [](const std::string &m) {
+      return m.substr(0, m.find(", but only")) + " ...\n";
+    });
 
   // An output directory that cannot be made: an input error, not an
   // internal one.

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/resource.h>
 
 #include "input_error_checks.h"
 #include "tests.h"
@@ -71,15 +72,18 @@ end
   }
 
   void
-  expect_input_error(const std::string &name,
-                     const std::string &prm_text,
-                     const std::string &must_contain)
+  expect_input_error(
+    const std::string                                     &name,
+    const std::string                                     &prm_text,
+    const std::string                                     &must_contain,
+    const std::function<std::string(const std::string &)> &shown = {})
   {
     ::expect_input_error(name,
                          prm_text,
                          must_contain,
                          "coupled-bad-input-output",
-                         "coupled_bad_input_case.prm");
+                         "coupled_bad_input_case.prm",
+                         shown);
   }
 
   /// Runs @p prm_text; prints the exit code and the message.
@@ -106,6 +110,16 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   InitLog                                  log;
+  // The cases of meshes too large for the machine must stop before they
+  // allocate; should the check regress, an allocation fails here at 8 GB
+  // instead of the machine running out of memory. (Not under
+  // AddressSanitizer, whose shadow memory alone exceeds any such limit.)
+#ifndef __SANITIZE_ADDRESS__
+  {
+    const rlimit limit{rlim_t(8) << 30, rlim_t(8) << 30};
+    setrlimit(RLIMIT_AS, &limit);
+  }
+#endif
 
   // h = 1/8; the smoothed 2-point kernel reaches 1.5 h = 0.1875.
   std::string message;
@@ -113,6 +127,22 @@ main(int argc, char **argv)
         "a valid coupled scene runs",
         message);
   expect_input_error("solid outside the grid", scene("5, 1"), "Solid/Geometry");
+  // 1e10 cells: refused before the fluid or the solid allocates, naming the
+  // geometry, with the fluid's and the coupling's estimates. The message
+  // ends with this machine's free memory, which is not logged.
+  expect_input_error(
+    "solid mesh larger than the machine",
+    scene("2, 1",
+          2,
+          "subsection Solid\n subsection Geometry\n  set Model name = box\n"
+          "  subsection box\n   set Origin = 1.5, 0.8\n"
+          "   set Cells along length = 100000\n"
+          "   set Cells across thickness = 100000\n  end\n end\nend\n"),
+    "parameter 'Solid/Geometry/box': the mesh of 10000000000 cells "
+    "('Cells along length', 'Cells across thickness') needs about",
+    [](const std::string &m) {
+      return m.substr(0, m.find(", but only")) + " ...\n";
+    });
   expect_input_error("solid within the kernel support of a wall",
                      scene("2, 1.5"),
                      "closer to the non-periodic boundary");

@@ -209,6 +209,33 @@ namespace
         return;
       }
 
+    // The memory check runs before the mesh is built, on the cell count the
+    // geometry predicts from its parameters: it must be the mesh's (a mesh
+    // file cannot tell before reading, and says 0).
+    {
+      ParameterHandler prm;
+      fdas::Simulator<dim>::declare_parameters(prm);
+      prm.parse_input_from_string(scene(name, dim));
+      const auto geometry =
+        fdas::PluginRegistry<fdas::Geometry::Interface<dim>>::create(name,
+                                                                     "test");
+      prm.enter_subsection("Solid");
+      prm.enter_subsection("Geometry");
+      prm.enter_subsection(name);
+      geometry->parse_parameters(prm);
+      prm.leave_subsection();
+      prm.leave_subsection();
+      prm.leave_subsection();
+      const std::size_t predicted = geometry->predicted_n_cells();
+      record(predicted == (from_file ? 0 : n_cells) &&
+               (from_file || !geometry->resolution_parameters().empty()),
+             "a generated mesh has the cell count its geometry predicts "
+             "(for the memory check) and names the parameters that set it",
+             name + " " + std::to_string(dim) + "D (predicted " +
+               std::to_string(predicted) + ", built " +
+               std::to_string(n_cells) + ")");
+    }
+
     // 'Material id function' decides, also over a mesh file's ids.
     unsigned int      n_one = 0, n_expected = 0;
     const std::string function = "  set Material id function = if(x < " +

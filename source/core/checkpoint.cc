@@ -204,12 +204,28 @@ namespace fdas
                                MPI_BYTE,
                                MPI_STATUS_IGNORE),
               "reading " + file);
-    std::uint64_t offset = sizeof(head) + 8 * n_ranks, largest = 0;
+    std::uint64_t offset = sizeof(head) + 8 * n_ranks, largest = 0,
+                  total = offset;
     for (unsigned int r = 0; r < n_ranks; ++r)
       {
         if (r < rank)
           offset += sizes[r];
         largest = std::max(largest, sizes[r]);
+        total += std::min<std::uint64_t>(sizes[r], ~std::uint64_t(0) - total);
+      }
+    // A truncated or damaged file must not make us allocate what its header
+    // claims.
+    MPI_Offset file_size = 0;
+    check_mpi(MPI_File_get_size(fh, &file_size), "reading " + file);
+    if (total != std::uint64_t(file_size))
+      {
+        MPI_File_close(&fh);
+        throw InputError("--resume",
+                         "'" + file + "' holds " + std::to_string(file_size) +
+                           " bytes but its header describes " +
+                           std::to_string(total) +
+                           " (a truncated or damaged checkpoint); resume from "
+                           "an intact copy or start the run again");
       }
     std::string state(sizes[rank], '\0');
     for (std::uint64_t done = 0; done < largest || done == 0; done += piece)

@@ -348,8 +348,14 @@ namespace fdas
                                  "' is also the name of another solid; "
                                  "names label the statistics columns and "
                                  "output files of each solid");
+          memory_budget.add(solid->memory_item(section));
           solid_bodies.push_back(std::move(solid));
         }
+
+    // A scene without fluid checks its solids here (the fluid checks the
+    // whole scene before it allocates).
+    if (!want_fluid)
+      memory_budget.check(comm);
 
     prm.enter_subsection("Rigid bodies");
     const unsigned int n_bodies = prm.get_integer("Number of bodies");
@@ -367,9 +373,28 @@ namespace fdas
         initial_pressure = prm.get("Initial pressure");
         prm.leave_subsection();
 
+        prm.enter_subsection("Coupling");
+        kernel_name = prm.get("Delta kernel");
+        prm.leave_subsection();
+        // The solids' coupling joins the memory check before the fluid
+        // allocates its grid.
+        std::vector<std::unique_ptr<Coupling::ImmersedBody<dim>>> elastic;
+        for (unsigned int i = 0; i < solid_bodies.size(); ++i)
+          {
+            prm.enter_subsection(solid_section(i));
+            prm.enter_subsection("Immersed body");
+            auto body =
+              std::make_unique<Coupling::ElasticBody<dim>>(*solid_bodies[i]);
+            body->parse_parameters(prm, solid_section(i) + "/Immersed body");
+            memory_budget.add(body->memory_item(kernel_name));
+            elastic.push_back(std::move(body));
+            prm.leave_subsection();
+            prm.leave_subsection();
+          }
+
         // One time step for the scene: the top-level 'Time step'.
         fluid_solver = std::make_unique<Fluid::NavierStokesSolver<dim>>(comm);
-        fluid_solver->parse_parameters(prm, dt);
+        fluid_solver->parse_parameters(prm, dt, &memory_budget);
 
         const std::string vars = (dim == 2 ? "x,y" : "x,y,z");
         fluid_solver->set_initial_velocity(*parse_function<dim>(
@@ -379,7 +404,6 @@ namespace fdas
         fluid_solver->check_initial_time_step(step_size, "Time step");
 
         prm.enter_subsection("Coupling");
-        kernel_name  = prm.get("Delta kernel");
         frame_target = prm.get("Frame follows");
         for (const auto &a :
              Utilities::split_string_list(prm.get("Frame axes")))
@@ -410,17 +434,8 @@ namespace fdas
             prm.leave_subsection();
           }
         prm.leave_subsection();
-        for (unsigned int i = 0; i < solid_bodies.size(); ++i)
-          {
-            prm.enter_subsection(solid_section(i));
-            prm.enter_subsection("Immersed body");
-            auto body =
-              std::make_unique<Coupling::ElasticBody<dim>>(*solid_bodies[i]);
-            body->parse_parameters(prm, solid_section(i) + "/Immersed body");
-            bodies.push_back(std::move(body));
-            prm.leave_subsection();
-            prm.leave_subsection();
-          }
+        for (auto &body : elastic)
+          bodies.push_back(std::move(body));
         for (unsigned int b = 0; b < bodies.size(); ++b)
           for (unsigned int o = 0; o < b; ++o)
             if (bodies[o]->name() == bodies[b]->name())
@@ -489,6 +504,14 @@ namespace fdas
     pcout << "fdas: " << dim << "D scene, "
           << Utilities::MPI::n_mpi_processes(mpi_communicator)
           << " MPI rank(s)\n";
+    {
+      // Collective (maxima over the ranks).
+      const std::string estimate = memory_budget.summary(mpi_communicator);
+      pcout << "  memory per rank, estimated before allocating: " << estimate
+            << "; "
+            << memory_string(available_memory_per_rank(mpi_communicator))
+            << " available\n";
+    }
     for (const auto &solid : solid_bodies)
       pcout << "  solid"
             << (solid_bodies.size() > 1 ? " '" + solid->name() + "'" : "")
@@ -510,16 +533,11 @@ namespace fdas
         pcout << "] + [";
         for (unsigned int a = 0; a < dim; ++a)
           pcout << g.length(a) << (a + 1 < dim ? ", " : "");
-        pcout << "]\n  memory: fluid "
-              << memory_string(dealii::Utilities::MPI::max(
-                   fluid_solver->memory_estimate_bytes(), mpi_communicator))
-              << " per rank estimated before allocating ("
+        pcout << "]\n  fluid memory in use: "
               << memory_string(dealii::Utilities::MPI::max(
                    double(fluid_solver->memory_consumption()),
                    mpi_communicator))
-              << " of vectors and solvers in use), "
-              << memory_string(available_memory_per_rank(mpi_communicator))
-              << " available per rank\n  boundaries:";
+              << " of vectors and solvers per rank\n  boundaries:";
         const char *names[] = {"x-", "x+", "y-", "y+", "z-", "z+"};
         for (unsigned int f = 0; f < 2 * dim; ++f)
           {
@@ -739,6 +757,14 @@ namespace fdas
           {
             throw e.in_section("Solid", solid_section(i));
           }
+      // The estimates again, now with the cell counts of the meshes (a mesh
+      // file's is known only now), for the header.
+      for (unsigned int i = 0; i < solid_bodies.size(); ++i)
+        memory_budget.add(solid_bodies[i]->memory_item(solid_section(i)));
+      for (const auto &b : bodies)
+        if (const auto e =
+              dynamic_cast<const Coupling::ElasticBody<dim> *>(b.get()))
+          memory_budget.add(e->memory_item(kernel_name));
       // Bodies check themselves against the grid (the elastic one needs its
       // mesh).
       for (auto &b : bodies)

@@ -64,6 +64,41 @@ namespace fdas
 
 
     template <int dim>
+    MemoryBudget::Item
+    ElasticBody<dim>::memory_item(const std::string &default_kernel) const
+    {
+      const bool own_choice =
+        !(this->kernel_choice == "default" || this->kernel_choice.empty());
+      const std::string path =
+        own_choice ? this->path + "/Delta kernel" : "Coupling/Delta kernel";
+      const unsigned int width =
+        PluginRegistry<DeltaKernel<dim>>::create(
+          own_choice ? this->kernel_choice : default_kernel, path)
+          ->support();
+      const double cells = double(body.expected_n_cells()) /
+                           Utilities::MPI::n_mpi_processes(body.communicator());
+      // Per marker and lattice: dim x width offsets and weights (16 bytes
+      // each), plus position, weight, multiplier and exchange (about 100
+      // bytes). Vertices per cell: 1.2 (2D) and 1.5 (3D) for thin bodies.
+      const double lattice = dim * width * 16.;
+      const double vertices =
+        cells * (dim == 2 ? 1.2 : 1.5) * (dim * lattice + 100);
+      const double gauss =
+        with_fluid_stress ?
+          cells * (1 << dim) * ((dim + 1 + dim * dim) * lattice + 100) :
+          0;
+      return {"coupling '" + this->name() + "'",
+              solid_section + "/Geometry",
+              "the coupling of the solid's " +
+                std::to_string(std::size_t(cells)) + " cells (on this rank)",
+              "use fewer solid cells, a narrower 'Delta kernel', or 'Fluid "
+              "stress = false' in " +
+                this->path,
+              vertices + gauss};
+    }
+
+
+    template <int dim>
     double
     ElasticBody<dim>::fluid_stress_number(
       const Fluid::NavierStokesSolver<dim> &fluid,

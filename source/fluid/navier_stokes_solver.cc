@@ -189,7 +189,8 @@ namespace fdas
     void
     NavierStokesSolver<dim>::parse_parameters(
       dealii::ParameterHandler   &prm,
-      const std::optional<double> time_step)
+      const std::optional<double> time_step,
+      MemoryBudget               *budget)
     {
       auto make_function = [&](const std::string &expr,
                                const std::string &path) {
@@ -269,25 +270,21 @@ namespace fdas
         }
       // Stop before allocating what the machine cannot hold (a bare
       // std::bad_alloc half a minute into the setup otherwise).
-      memory_estimate        = estimated_memory();
-      const double available = available_memory_per_rank(mpi_comm);
-      const double largest =
-        dealii::Utilities::MPI::max(memory_estimate, mpi_comm);
-      if (available > 0 && largest > available)
-        {
-          std::string cells;
-          for (unsigned int d = 0; d < dim; ++d)
-            cells += (d ? " x " : "") + std::to_string(the_grid.n_cells(d));
-          throw InputError(
-            "Fluid/Grid/Cells along x",
-            "the grid of " + cells + " cells needs about " +
-              memory_string(largest) + " on each of the " +
-              std::to_string(the_grid.n_ranks()) + " MPI rank(s), but only " +
-              memory_string(available) +
-              " per rank is available on this machine; use fewer cells, or "
-              "more machines (memory per rank falls with the number of "
-              "ranks)");
-        }
+      memory_estimate = estimated_memory();
+      {
+        std::string cells;
+        for (unsigned int d = 0; d < dim; ++d)
+          cells += (d ? " x " : "") + std::to_string(the_grid.n_cells(d));
+        MemoryBudget  own;
+        MemoryBudget &b = budget ? *budget : own;
+        b.add({"fluid",
+               "Fluid/Grid/Cells along x",
+               "the grid of " + cells + " cells",
+               "use fewer cells, or more machines (memory per rank falls "
+               "with the number of ranks)",
+               memory_estimate});
+        b.check(mpi_comm);
+      }
       setup();
     }
 

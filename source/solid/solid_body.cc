@@ -19,6 +19,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <fdas/core/input_error.h>
+#include <fdas/core/memory_estimate.h>
 #include <fdas/core/parsed_function.h>
 #include <fdas/solid/solid_body.h>
 
@@ -330,12 +331,102 @@ namespace fdas
     }
 
     template <int dim>
+    double
+    SolidBody<dim>::estimated_memory(const std::size_t n) const
+    {
+      return estimated_memory(n, linear.method());
+    }
+
+
+    template <int dim>
+    double
+    SolidBody<dim>::estimated_memory(const std::size_t  n,
+                                     const std::string &method) const
+    {
+      // Peak resident memory above fdas' own of one implicit step of a box
+      // (benchmarks/memory_estimate.py), per cell of the whole mesh and per
+      // cell this rank owns; 'direct' is CHOLMOD on one rank and MUMPS on
+      // several.
+      const unsigned int ranks =
+        Utilities::MPI::n_mpi_processes(mpi_communicator);
+      const bool   direct = (method == "direct");
+      const double whole  = (dim == 2 ? 1.6e3 : 4.8e3);
+      double       owned  = 0;
+      if (dim == 2)
+        owned = direct ? (ranks == 1 ? 5.2e3 : 6.2e3) : 3.3e3;
+      else
+        {
+          owned = direct ? (ranks == 1 ? 36e3 : 54e3) : 15e3;
+          // A 3D factor grows like n^(4/3) (nested dissection); plates grew
+          // slower up to 1e5 cells, where this starts.
+          if (direct)
+            owned *= std::max(1.0, std::cbrt(double(n) / 1e5));
+        }
+      return whole * double(n) + owned * double(n) / ranks;
+    }
+
+
+    template <int dim>
+    std::size_t
+    SolidBody<dim>::expected_n_cells() const
+    {
+      // (The global count of an empty p4est triangulation is not set.)
+      return triangulation.n_levels() > 0 ?
+               std::size_t(triangulation.n_global_active_cells()) :
+               geometry->predicted_n_cells();
+    }
+
+
+    template <int dim>
+    MemoryBudget::Item
+    SolidBody<dim>::memory_item(const std::string &section) const
+    {
+      const std::size_t n          = expected_n_cells();
+      const std::string parameters = geometry->resolution_parameters();
+      std::string       remedy     = "use fewer cells";
+      if (linear.method() == "direct" && n > 0)
+        {
+          remedy += ", 'Linear solver = cg-amg' in " + section +
+                    "/Solver (about " +
+                    memory_string(estimated_memory(n, "cg-amg")) +
+                    " per rank for this mesh)";
+        }
+      remedy += ", or more MPI ranks on more machines";
+      return {"solid '" + name() + "'",
+              section + "/Geometry/" + geometry_name,
+              "the mesh of " + std::to_string(n) + " cells" +
+                (parameters.empty() ? std::string() : " (" + parameters + ")"),
+              remedy,
+              n > 0 ? estimated_memory(n) : 0.};
+    }
+
+
+    template <int dim>
     void
     SolidBody<dim>::setup()
     {
+      // A mesh too large for the machine stops here, before it is built (or,
+      // for a mesh file, right after reading it).
+      const bool predicted = geometry->predicted_n_cells() > 0;
+      if (predicted)
+        {
+          MemoryBudget budget;
+          budget.add(memory_item());
+          budget.check(mpi_communicator);
+        }
       {
         Triangulation<dim> coarse;
         geometry->create_coarse_mesh(coarse);
+        if (!predicted)
+          {
+            MemoryBudget       budget;
+            MemoryBudget::Item item = memory_item();
+            item.what               = "the mesh of " +
+                        std::to_string(coarse.n_active_cells()) + " cells";
+            item.bytes = estimated_memory(coarse.n_active_cells());
+            budget.add(item);
+            budget.check(mpi_communicator);
+          }
         // Material ids come only from the scene: the mesh file's, or the
         // expression, never from how a generator colorizes.
         if (!geometry->has_material_ids())

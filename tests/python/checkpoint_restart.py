@@ -20,7 +20,8 @@ and on one rank (the rest does not depend on the rank count):
 - resuming with a .prm that changes the discretization is refused (exit 1) naming the
   entry; one that changes only End time is accepted and continues;
 - resuming on another number of ranks is refused naming the count; a directory without
-  a checkpoint is refused.
+  a checkpoint is refused, and so is a truncated state.bin (before its header's sizes
+  are allocated).
 
 On several ranks the solids use the deterministic cg-amg solver: MUMPS (the 'direct'
 solver there) is not reproducible from run to run.
@@ -256,6 +257,16 @@ os.makedirs(empty)
 p = run(["--resume", empty])
 check(p.returncode == 1 and "no checkpoint" in p.stderr,
       "a directory without a checkpoint is refused: " + fdas_lines(p.stderr))
+
+# A truncated state.bin is refused before its header's sizes are allocated.
+damaged = os.path.join(WORK, "damaged")
+shutil.copytree(full, damaged)
+state = os.path.join(damaged, "checkpoint", "state.bin")
+with open(state, "r+b") as f:
+    f.truncate(os.path.getsize(state) // 2)
+p = run(["--resume", damaged])
+check(p.returncode == 1 and "a truncated or damaged checkpoint" in p.stderr,
+      "a truncated checkpoint is refused: " + fdas_lines(p.stderr))
 
 print("%d check(s) failed" % len(failed) if failed else "all checks passed")
 sys.exit(1 if failed else 0)

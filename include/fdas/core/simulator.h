@@ -6,6 +6,7 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/timer.h>
 
+#include <fdas/core/memory_budget.h>
 #include <fdas/core/output_manifest.h>
 #include <fdas/coupling/elastic_body.h>
 #include <fdas/coupling/immersed_body.h>
@@ -199,6 +200,9 @@ namespace fdas
     std::unique_ptr<Fluid::NavierStokesSolver<dim>>           fluid_solver;
     std::vector<std::unique_ptr<Coupling::ImmersedBody<dim>>> bodies;
     std::string                                               kernel_name;
+    /// The memory estimates of the scene's components, checked before the
+    /// fluid and the solids allocate (and printed in the header).
+    MemoryBudget memory_budget;
     /// The body the frame follows ('Coupling/Frame follows'; -1: none).
     std::string         frame_target;
     int                 frame_body = -1;

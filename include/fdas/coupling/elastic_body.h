@@ -66,6 +66,17 @@ namespace fdas
       setup(const Fluid::NavierStokesSolver<dim> &fluid,
             const std::string                    &default_kernel) override;
 
+      /**
+       * This body's item of the scene's memory check (MemoryBudget), before
+       * setup(): the kernel weights of its markers (the solid's vertices; with
+       * 'Fluid stress' also its Gauss points, with the pressure and the
+       * velocity gradient) on this rank's share of the solid's predicted
+       * cells, with @p default_kernel where the body's 'Delta kernel' is
+       * 'default'.
+       */
+      MemoryBudget::Item
+      memory_item(const std::string &default_kernel) const;
+
       /// The solid sub-problem (Eq. 13) with u* in @p fluid; a step whose
       /// fictitious-fluid stress exceeds its limit stops before it is taken.
       void

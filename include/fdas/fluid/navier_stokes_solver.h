@@ -8,6 +8,7 @@
 #include <deal.II/base/tensor.h>
 
 #include <fdas/core/checkpoint.h>
+#include <fdas/core/memory_budget.h>
 #include <fdas/fluid/grid.h>
 #include <fdas/fluid/separable_solver.h>
 
@@ -70,10 +71,14 @@ namespace fdas
 
       /// Reads subsection "Fluid", checks it (InputError) and sets up grid,
       /// fields, plans. @p time_step replaces the subsection's 'Time step'
-      /// (pass it when that entry was not declared).
+      /// (pass it when that entry was not declared). Before allocating, the
+      /// fluid's memory estimate joins @p budget (the scene's other
+      /// components; none if null) and the total is checked against the
+      /// machine (MemoryBudget::check()).
       void
       parse_parameters(dealii::ParameterHandler   &prm,
-                       const std::optional<double> time_step = {});
+                       const std::optional<double> time_step = {},
+                       MemoryBudget               *budget    = nullptr);
 
       /// Samples @p u0 (dim components, lab coordinates, at time()) on the
       /// faces.

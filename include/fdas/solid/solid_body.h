@@ -15,6 +15,7 @@
 
 #include <fdas/actuation/active_strain.h>
 #include <fdas/core/checkpoint.h>
+#include <fdas/core/memory_budget.h>
 #include <fdas/material_model/interface.h>
 #include <fdas/solid/geometry/interface.h>
 #include <fdas/solid/linear_solver.h>
@@ -343,6 +344,35 @@ namespace fdas
       {
         return newton_iterations;
       }
+
+      /**
+       * This rank's memory for a mesh of @p n_cells: the mesh (every rank
+       * holds p4est's coarse mesh, which is the whole mesh), and for its
+       * share of the cells the dofs, the tangent and mass matrices, the
+       * linear solver's factor or preconditioner and the vectors. Fitted to
+       * the peak resident memory of solid-only runs (doc/memory_estimate.md).
+       */
+      double
+      estimated_memory(const std::size_t n_cells) const;
+
+      /// The same with the linear solver @p method ('Linear solver').
+      double
+      estimated_memory(const std::size_t  n_cells,
+                       const std::string &method) const;
+
+      /**
+       * This body's item of the scene's memory check (MemoryBudget), with
+       * parameters named under @p section. Before setup() the cell count is
+       * the geometry's prediction; a geometry that cannot predict it (a mesh
+       * file) gives 0 bytes, and setup() checks once the mesh is read.
+       */
+      MemoryBudget::Item
+      memory_item(const std::string &section = "Solid") const;
+
+      /// The number of cells: the mesh's after setup(), before it the
+      /// geometry's prediction (0 if it cannot tell).
+      std::size_t
+      expected_n_cells() const;
 
       /// Number of cells and degrees of freedom.
       unsigned int

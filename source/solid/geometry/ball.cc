@@ -61,6 +61,23 @@ namespace fdas
     }
 
     template <int dim>
+    std::size_t
+    Ball<dim>::predicted_n_cells() const
+    {
+      // Only the unrefined ball is built (12 or 32 cells).
+      dealii::Triangulation<dim> ball;
+      dealii::GridGenerator::hyper_ball_balanced(ball, center, radius);
+      return std::size_t(ball.n_active_cells()) << (dim * n_refinements);
+    }
+
+    template <int dim>
+    std::string
+    Ball<dim>::resolution_parameters() const
+    {
+      return "'Global refinements'";
+    }
+
+    template <int dim>
     BodyCoordinates<dim>
     Ball<dim>::body_coordinates(const dealii::Point<dim> &X) const
     {

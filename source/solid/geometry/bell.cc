@@ -341,6 +341,21 @@ namespace fdas
     }
 
     template <int dim>
+    std::size_t
+    Bell<dim>::predicted_n_cells() const
+    {
+      // The extruded disk of 'disk': 5 cells, 4 per refinement.
+      return dim == 3 ? (std::size_t(5) << (2 * n_refinements)) * n_layers : 0;
+    }
+
+    template <int dim>
+    std::string
+    Bell<dim>::resolution_parameters() const
+    {
+      return "'Global refinements', 'Cells across thickness'";
+    }
+
+    template <int dim>
     BodyCoordinates<dim>
     Bell<dim>::body_coordinates(const dealii::Point<dim> &X) const
     {

@@ -94,6 +94,22 @@ namespace fdas
     }
 
     template <int dim>
+    std::size_t
+    Box<dim>::predicted_n_cells() const
+    {
+      return std::size_t(n_length) * n_thickness * (dim == 3 ? n_width : 1);
+    }
+
+    template <int dim>
+    std::string
+    Box<dim>::resolution_parameters() const
+    {
+      return dim == 3 ? "'Cells along length', 'Cells across thickness', "
+                        "'Cells across width'" :
+                        "'Cells along length', 'Cells across thickness'";
+    }
+
+    template <int dim>
     BodyCoordinates<dim>
     Box<dim>::body_coordinates(const dealii::Point<dim> &X) const
     {

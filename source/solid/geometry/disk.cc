@@ -104,6 +104,21 @@ namespace fdas
     }
 
     template <int dim>
+    std::size_t
+    Disk<dim>::predicted_n_cells() const
+    {
+      // deal.II's 2D hyper_ball has 5 cells; each refinement makes 4.
+      return dim == 3 ? (std::size_t(5) << (2 * n_refinements)) * n_layers : 0;
+    }
+
+    template <int dim>
+    std::string
+    Disk<dim>::resolution_parameters() const
+    {
+      return "'Global refinements', 'Cells across thickness'";
+    }
+
+    template <int dim>
     BodyCoordinates<dim>
     Disk<dim>::body_coordinates(const dealii::Point<dim> &X) const
     {

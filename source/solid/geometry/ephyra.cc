@@ -165,9 +165,7 @@ namespace fdas
       const double       d_Q = hw / std::sin(tau);
       const double       u_E = 0.5 * (u0 + x_A);
       const double       r_G = d_Q + 2. / 3. * (R - d_Q);
-      const unsigned int m   = n_arm_cells > 0 ?
-                                 n_arm_cells :
-                                 std::max<unsigned int>(1, std::lround(L / hw));
+      const unsigned int m   = cells_along_arm();
 
       std::vector<Point<2>> vertices;
       const auto            add = [&vertices](const Point<2> &p) {
@@ -363,6 +361,37 @@ namespace fdas
             "Solid/Geometry",
             "the geometry 'ephyra' is 3D only; use 'box' in 2D.");
         }
+    }
+
+    template <int dim>
+    unsigned int
+    Ephyra<dim>::cells_along_arm() const
+    {
+      return n_arm_cells > 0 ?
+               n_arm_cells :
+               std::max<unsigned int>(1,
+                                      std::lround(arm_length /
+                                                  (0.5 * arm_width)));
+    }
+
+    template <int dim>
+    std::size_t
+    Ephyra<dim>::predicted_n_cells() const
+    {
+      // Per arm: the centre sector, the kite (4), two columns of m along the
+      // arm and the triangle to the next arm (3); 4 per refinement.
+      return dim == 3 ? (std::size_t(n_arms) * (8 + 2 * cells_along_arm())
+                         << (2 * n_refinements)) *
+                          n_layers :
+                        0;
+    }
+
+    template <int dim>
+    std::string
+    Ephyra<dim>::resolution_parameters() const
+    {
+      return "'Number of arms', 'Cells along arm', 'Global refinements', "
+             "'Cells across thickness'";
     }
 
     template <int dim>

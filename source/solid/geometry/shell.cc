@@ -80,6 +80,24 @@ namespace fdas
     }
 
     template <int dim>
+    std::size_t
+    Shell<dim>::predicted_n_cells() const
+    {
+      // Only the unrefined shell is built ('Cells around' cells).
+      dealii::Triangulation<dim> shell;
+      dealii::GridGenerator::hyper_shell(
+        shell, center, inner_radius, outer_radius, n_cells, true);
+      return std::size_t(shell.n_active_cells()) << (dim * n_refinements);
+    }
+
+    template <int dim>
+    std::string
+    Shell<dim>::resolution_parameters() const
+    {
+      return "'Cells around', 'Global refinements'";
+    }
+
+    template <int dim>
     BodyCoordinates<dim>
     Shell<dim>::body_coordinates(const dealii::Point<dim> &X) const
     {

@@ -32,6 +32,12 @@ namespace fdas
       void
       create_coarse_mesh(dealii::Triangulation<dim> &tria) const override;
 
+      std::size_t
+      predicted_n_cells() const override;
+
+      std::string
+      resolution_parameters() const override;
+
       /// Radial body coordinates.
       BodyCoordinates<dim>
       body_coordinates(const dealii::Point<dim> &X) const override;

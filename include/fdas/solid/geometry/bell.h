@@ -45,6 +45,12 @@ namespace fdas
       void
       create_coarse_mesh(dealii::Triangulation<dim> &tria) const override;
 
+      std::size_t
+      predicted_n_cells() const override;
+
+      std::string
+      resolution_parameters() const override;
+
       /// Inverts the mapping for (theta, phi, q) by Newton's method: s = arc
       /// length on the outer surface from the apex, zeta = q * t, tangent =
       /// meridional direction away from the apex (e_x at the apex), normal =

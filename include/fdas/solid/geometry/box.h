@@ -30,6 +30,12 @@ namespace fdas
       void
       create_coarse_mesh(dealii::Triangulation<dim> &tria) const override;
 
+      std::size_t
+      predicted_n_cells() const override;
+
+      std::string
+      resolution_parameters() const override;
+
       /// s = x - x0 along the length, zeta = y - y0 across the thickness.
       BodyCoordinates<dim>
       body_coordinates(const dealii::Point<dim> &X) const override;

@@ -64,6 +64,12 @@ namespace fdas
       void
       create_coarse_mesh(dealii::Triangulation<dim> &tria) const override;
 
+      std::size_t
+      predicted_n_cells() const override;
+
+      std::string
+      resolution_parameters() const override;
+
       /// Radial coordinate s, height zeta above the bottom face.
       BodyCoordinates<dim>
       body_coordinates(const dealii::Point<dim> &X) const override;
@@ -81,6 +87,11 @@ namespace fdas
       create_planform(dealii::Triangulation<2> &planform) const;
 
     private:
+      /// Cells along each arm beyond the rim ('Cells along arm', or about
+      /// the arm length over half its width).
+      unsigned int
+      cells_along_arm() const;
+
       dealii::Point<dim> center;
       double             radius        = 0.25;
       unsigned int       n_arms        = 8;

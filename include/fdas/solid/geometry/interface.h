@@ -9,6 +9,7 @@
 
 #include <fdas/core/plugin_registry.h>
 
+#include <cstddef>
 #include <string>
 
 namespace fdas
@@ -59,6 +60,23 @@ namespace fdas
       /// Builds the full-resolution mesh (all cells on the coarsest level).
       virtual void
       create_coarse_mesh(dealii::Triangulation<dim> &tria) const = 0;
+
+      /// The number of cells create_coarse_mesh() builds, from the
+      /// parameters alone, so that the memory estimate comes before any
+      /// allocation; 0 if only building the mesh tells (a mesh file).
+      virtual std::size_t
+      predicted_n_cells() const
+      {
+        return 0;
+      }
+
+      /// The entries of the plugin's subsection that set the number of cells
+      /// (quoted, comma-separated), for the message of a mesh too large.
+      virtual std::string
+      resolution_parameters() const
+      {
+        return "";
+      }
 
       /// Body coordinates of the reference point @p X.
       virtual BodyCoordinates<dim>
