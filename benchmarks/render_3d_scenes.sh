@@ -11,7 +11,8 @@
 # Usage: benchmarks/render_3d_scenes.sh WORKDIR [plate] [bell] [ephyra] [ephyra-radial]
 #   (all four by default; FDAS=binary, default build/fdas; RENDER_ONLY=1
 #   renders existing runs again, RUN_ONLY=1 only runs). The runs took 5.9, 3.1
-#   and 2.5 CPU minutes (doc/rendering.md).
+#   and 2.5 CPU minutes, the radial-only ephyra 163 s wall on the shared
+#   machine (doc/rendering.md).
 set -e
 cd "$(dirname "$0")/.."
 WORK=${1:?usage: benchmarks/render_3d_scenes.sh WORKDIR [plate] [bell] [ephyra] [ephyra-radial]}
