@@ -2,7 +2,9 @@
 // (CHOLMOD) of a 3D elasticity + mass matrix solves it to round-off, also
 // after new values on the same pattern (the analysis of the first matrix is
 // reused); an indefinite matrix is refused by the Cholesky factorization and
-// 'direct' then falls back to UMFPACK LU and still solves it.
+// 'direct' then falls back to UMFPACK LU and still solves it; the LU
+// (SparseLU) solves indefinite matrices to round-off and analyzes a pattern
+// once.
 #include <deal.II/base/quadrature_lib.h>
 
 #include <deal.II/dofs/dof_handler.h>
@@ -18,6 +20,7 @@
 
 #include <fdas/solid/linear_solver.h>
 #include <fdas/solid/sparse_cholesky.h>
+#include <fdas/solid/sparse_lu.h>
 
 #include "tests.h"
 
@@ -135,12 +138,53 @@ main(int argc, char **argv)
   assemble(dh, constraints, 0, 1e8, A);
   check(!cholesky.factorize(A), "Cholesky refuses an indefinite matrix");
 
+  // UMFPACK LU with its analysis kept: two indefinite matrices of one
+  // pattern (the second with other values: a factor of the first would leave
+  // a residual of order one) take one analysis; a new pattern takes another.
+  Solid::SparseLU lu;
+  for (const double shift : {1e8, 3e6})
+    {
+      assemble(dh, constraints, 0, shift, A);
+      check(!cholesky.factorize(A),
+            "K - " + std::to_string(int(shift)) + " M is indefinite");
+      lu.factorize(A);
+      x = 0;
+      lu.solve(x, b);
+      const double res = relative_residual(A, x, b);
+      check(res < 1e-12,
+            "LU of K - " + std::to_string(int(shift)) +
+              " M solves it (relative residual < 1e-12)",
+            std::to_string(res));
+    }
+  check(lu.n_analyses() == 1,
+        "the second LU factorization reused the analysis",
+        std::to_string(lu.n_analyses()) + " analyses");
+  check(lu.factor_nonzeros() >= A.n_nonzero_elements(),
+        "the LU factors hold at least the matrix's nonzeros");
+  {
+    // The constrained rows with their couplings kept: another pattern of the
+    // same size.
+    DynamicSparsityPattern dsp_full(dh.n_dofs());
+    DoFTools::make_sparsity_pattern(dh, dsp_full, constraints, true);
+    TrilinosWrappers::SparseMatrix C;
+    C.reinit(all, all, dsp_full, MPI_COMM_WORLD);
+    assemble(dh, constraints, 0, 1e8, C);
+    lu.factorize(C);
+    x = 0;
+    lu.solve(x, b);
+    const double res = relative_residual(C, x, b);
+    check(lu.n_analyses() == 2 && res < 1e-12,
+          "a new pattern is analyzed again and solved",
+          std::to_string(lu.n_analyses()) + " analyses, residual " +
+            std::to_string(res));
+  }
+
   // LinearSolver 'direct': Cholesky for the definite matrix, LU after the
   // indefinite one, both solved.
   Solid::LinearSolver solver;
   solver.set_method("direct");
   std::vector<std::vector<bool>> modes;
-  solver.initialize(dsp, modes, MPI_COMM_WORLD);
+  solver.initialize(modes, MPI_COMM_WORLD);
   TrilinosWrappers::SparseMatrix B;
   B.reinit(all, all, dsp, MPI_COMM_WORLD);
   for (const double shift : {0., 1e8})

@@ -8,7 +8,6 @@
 #include <fdas/core/input_error.h>
 #include <fdas/solid/linear_solver.h>
 
-#include <algorithm>
 
 namespace fdas
 {
@@ -58,17 +57,11 @@ namespace fdas
 
     void
     LinearSolver::initialize(
-      const DynamicSparsityPattern         &dsp,
       const std::vector<std::vector<bool>> &constant_modes,
       const MPI_Comm                        comm)
     {
       serial = Utilities::MPI::n_mpi_processes(comm) == 1;
       modes  = constant_modes;
-      if (the_method == "direct" && serial)
-        {
-          serial_pattern.copy_from(dsp);
-          serial_matrix.reinit(serial_pattern);
-        }
     }
 
 
@@ -93,10 +86,12 @@ namespace fdas
           else
             {
               // Not positive definite (a buckling or strongly compressed
-              // body): LU, for this tangent and all later ones.
+              // body): LU, for this tangent and all later ones, so CHOLMOD's
+              // analysis and partial factor are of no more use.
+              if (use_cholesky)
+                cholesky.clear();
               use_cholesky = false;
-              serial_matrix.copy_from(A);
-              umfpack.factorize(serial_matrix);
+              lu.factorize(A);
               ++n_lu;
             }
         }
@@ -150,14 +145,7 @@ namespace fdas
       if (the_method == "direct" && serial && factor_is_cholesky)
         cholesky.solve(x, b);
       else if (the_method == "direct" && serial)
-        {
-          // One rank owns every entry, in order: copy the storage (indexing
-          // by global number looks each entry up in the Epetra map).
-          AssertDimension(b.locally_owned_size(), b.size());
-          Vector<double> rhs(b.begin(), b.end());
-          umfpack.solve(rhs);
-          std::copy(rhs.begin(), rhs.end(), x.begin());
-        }
+        lu.solve(x, b);
       else if (the_method == "direct")
         amesos->solve(x, b);
       else

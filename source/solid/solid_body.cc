@@ -409,7 +409,7 @@ namespace fdas
       {
         std::vector<std::vector<bool>> modes;
         DoFTools::extract_constant_modes(dof_handler, ComponentMask(), modes);
-        linear.initialize(dsp, modes, mpi_communicator);
+        linear.initialize(modes, mpi_communicator);
       }
 
       for (auto *v : {&u,

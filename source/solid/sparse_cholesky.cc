@@ -51,6 +51,14 @@ namespace fdas
 
     SparseCholesky::~SparseCholesky()
     {
+      clear();
+      cholmod_l_finish(&data->common);
+    }
+
+
+    void
+    SparseCholesky::clear()
+    {
       cholmod_common *c = &data->common;
       for (cholmod_dense **d :
            {&data->rhs, &data->solution, &data->work_y, &data->work_e})
@@ -60,7 +68,11 @@ namespace fdas
         cholmod_l_free_factor(&data->factor, c);
       if (data->matrix)
         cholmod_l_free_sparse(&data->matrix, c);
-      cholmod_l_finish(c);
+      cholmod_l_free_work(c);
+      data->factorized = false;
+      data->destination.clear();
+      data->destination.shrink_to_fit();
+      data->n_rows = data->n_stored = 0;
     }
 
 

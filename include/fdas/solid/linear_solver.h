@@ -3,17 +3,14 @@
 
 #include <deal.II/base/parameter_handler.h>
 
-#include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/sparse_direct.h>
-#include <deal.II/lac/sparse_matrix.h>
-#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <fdas/solid/sparse_cholesky.h>
+#include <fdas/solid/sparse_lu.h>
 
 #include <memory>
 #include <string>
@@ -31,8 +28,9 @@ namespace fdas
      *   direct: on one rank a sparse Cholesky factorization (CHOLMOD,
      *     SparseCholesky: ordering and symbolic analysis once, about half the
      *     flops of LU and a several times faster back-substitution), UMFPACK
-     *     LU on a serial copy for a tangent that is not positive definite;
-     *     Trilinos Amesos MUMPS on several ranks;
+     *     LU (SparseLU, also with its analysis kept) for a tangent that is not
+     *     positive definite and all later ones; Trilinos Amesos MUMPS on
+     *     several ranks;
      *   cg-amg, gmres-amg: Trilinos CG / GMRES with ML algebraic multigrid
      *     (the rigid-body translations as near-null space);
      *   cg-jacobi: CG with the diagonal (enough where the rho_r/dt^2 mass term
@@ -62,14 +60,10 @@ namespace fdas
       void
       set_method(const std::string &name, const double tolerance = 1e-12);
 
-      /**
-       * Sizes the solver for the pattern @p dsp of the locally relevant rows
-       * (the serial copy for UMFPACK needs it) and keeps the near-null space
-       * @p constant_modes for AMG.
-       */
+      /// Keeps the near-null space @p constant_modes for AMG and notes
+      /// whether @p comm has one rank.
       void
-      initialize(const dealii::DynamicSparsityPattern &dsp,
-                 const std::vector<std::vector<bool>> &constant_modes,
+      initialize(const std::vector<std::vector<bool>> &constant_modes,
                  const MPI_Comm                        comm);
 
       /**
@@ -114,10 +108,8 @@ namespace fdas
       const dealii::TrilinosWrappers::SparseMatrix *matrix     = nullptr;
       bool                                          prepared   = false;
       std::vector<std::vector<bool>>                modes;
-      dealii::SparsityPattern                       serial_pattern;
-      dealii::SparseMatrix<double>                  serial_matrix;
-      dealii::SparseDirectUMFPACK                   umfpack;
       SparseCholesky                                cholesky;
+      SparseLU                                      lu;
       // The last factorization was Cholesky's; false after a tangent that
       // was not positive definite, and from then on (LU for all later ones).
       bool                  use_cholesky = true, factor_is_cholesky = false;

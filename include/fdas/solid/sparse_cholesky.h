@@ -43,6 +43,12 @@ namespace fdas
       double
       factor_nonzeros() const;
 
+      /// Frees the factor, the analysis and the copy of the matrix (a
+      /// solver that has switched to LU for good needs none of them); the
+      /// next factorize() analyzes again.
+      void
+      clear();
+
     private:
       /// Builds the lower-triangle copy of the pattern of @p A and analyzes
       /// it.
