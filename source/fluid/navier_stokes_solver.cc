@@ -897,6 +897,11 @@ namespace fdas
       dealii::Point<dim>                                origin;
       ar                                               &origin;
       the_grid.set_origin(origin);
+      // The lattices carry the origin (their first points): rebuild them for
+      // the restored one, as each step's move does (a move by zero). Without
+      // this a resumed co-moving frame ran its first step on the lattices of
+      // the origin at setup.
+      move_frame(dealii::Tensor<1, dim>(), 0.);
     }
 
 

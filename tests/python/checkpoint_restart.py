@@ -12,6 +12,8 @@ ranks:
 - `fdas --resume DIR` then ends with bit-identical state (the final checkpoint's
   state.bin, every field and history at full precision), the same statistics.txt
   byte for byte, the same ParaView series (.pvd) and last snapshot files.
+On one rank also the coarse jellyfish bell (18 steps), whose indefinite tangents
+take the 'direct' solver's LU path (resumed with LU from the start).
 For the coupled scene also:
 - a run killed with SIGKILL in the middle of its second checkpoint (after the data,
   before the swap: FDAS_TEST_KILL_IN_CHECKPOINT=2) resumes from the first one, and ends
@@ -37,6 +39,9 @@ import sys
 
 FDAS, WORK, RANKS = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2]), int(sys.argv[3])
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(SOURCE, "benchmarks"))
+from swimming_sweep import override_block  # noqa: E402
+
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 for k in ("FDAS_TEST_SIGNAL_AT_STEP", "FDAS_TEST_KILL_IN_CHECKPOINT"):
     ENV.pop(k, None)
@@ -112,6 +117,30 @@ end
 """),
 }
 
+
+# On one rank: 18 steps of the coarse jellyfish bell of swimmer_3d_bell.py, whose
+# contraction makes its tangents indefinite from the second on: the 'direct'
+# solver falls back from Cholesky to LU (SparseLU, its analysis kept) and the
+# resumed run, LU from the start, must factorize exactly as the uninterrupted one.
+if RANKS == 1:
+    with open(os.path.join(SOURCE, "prm", "paper", "fig12_jellyfish_bell.prm")) as f:
+        bell = f.read() + "\n"
+    for path, value in {
+            "End time": 0.06,
+            "Solid/Actuation/Stretch fields/alternating surfaces/Period": 0.5,
+            "Fluid/Grid/Cells along x": 25,
+            "Solid/Geometry/bell/Global refinements": 2,
+            "Solid/Geometry/bell/Cells across thickness": 1,
+            "Fluid/FFTW planning": "estimate",
+            "Output/Statistics interval": 1,
+            "Postprocess/List of postprocessors": "solid statistics, point values"}.items():
+        bell += override_block(path, value)
+    SCENES["bell"] = bell + """
+subsection Checkpoint
+  set Interval = 7
+  set At end   = true
+end
+"""
 
 # On several ranks 'direct' is MUMPS, whose parallel factorization schedules its work
 # dynamically: two uninterrupted runs already differ in the last digits (from the first
