@@ -182,6 +182,10 @@ def same_content(fa, fb):
         return False
     if filecmp.cmp(fa, fb, shallow=False):
         return True
+    # Only VTK files carry the date line (the regular expression on a binary
+    # file that differs, e.g. state.bin, would take minutes).
+    if not fa.endswith((".pvd", ".vtu", ".pvtu", ".vtr", ".pvtr", ".vtk")):
+        return False
     strip = lambda f: re.sub(rb"[^\n]*(generated|produced) by the deal.II library on[^\n]*", b"",
                              open(f, "rb").read())
     return strip(fa) == strip(fb)
