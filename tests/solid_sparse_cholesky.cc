@@ -18,6 +18,7 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <fdas/core/input_error.h>
 #include <fdas/solid/linear_solver.h>
 #include <fdas/solid/sparse_cholesky.h>
 #include <fdas/solid/sparse_lu.h>
@@ -177,6 +178,22 @@ main(int argc, char **argv)
           "a new pattern is analyzed again and solved",
           std::to_string(lu.n_analyses()) + " analyses, residual " +
             std::to_string(res));
+  }
+
+  // A singular matrix (all entries zero) is a numerical failure with a
+  // message, not a factor.
+  {
+    A           = 0;
+    bool thrown = false;
+    try
+      {
+        lu.factorize(A);
+      }
+    catch (const NumericalError &e)
+      {
+        thrown = e.description().find("singular") != std::string::npos;
+      }
+    check(thrown, "LU of a singular matrix throws a NumericalError");
   }
 
   // LinearSolver 'direct': Cholesky for the definite matrix, LU after the

@@ -1,5 +1,6 @@
 #include <deal.II/lac/trilinos_index_access.h>
 
+#include <fdas/core/input_error.h>
 #include <fdas/solid/sparse_lu.h>
 
 #include <Epetra_CrsMatrix.h>
@@ -177,13 +178,18 @@ namespace fdas
                                                          data->control,
                                                          data->info);
       data->factor_nonzeros = data->info[UMFPACK_LNZ] + data->info[UMFPACK_UNZ];
+      // A numerical failure (Newton reports it with its step and time).
+      if (status == UMFPACK_WARNING_singular_matrix)
+        throw NumericalError(
+          0,
+          0,
+          "the solid's tangent is singular (UMFPACK found a zero pivot): "
+          "check that the body is held (a Dirichlet boundary or a mass "
+          "term) and that no element is inverted, or shorten the time step");
       AssertThrow(status == UMFPACK_OK,
-                  ExcMessage(
-                    status == UMFPACK_WARNING_singular_matrix ?
-                      "the solid's tangent is singular (UMFPACK)" :
-                      "UMFPACK could not factorize the solid's tangent "
-                      "(umfpack_dl_numeric status " +
-                        std::to_string(status) + ")"));
+                  ExcMessage("UMFPACK could not factorize the solid's tangent "
+                             "(umfpack_dl_numeric status " +
+                             std::to_string(status) + ")"));
     }
 
 
