@@ -58,16 +58,6 @@ namespace fdas
         "Newton); when slow: a tangent is kept across steps and rebuilt only "
         "when an iteration reduces the residual by less than a factor 10 "
         "(cheap where the rho_r/dt^2 mass term dominates the tangent).");
-      prm.declare_entry(
-        "Tangent rebuild factor",
-        "0.1",
-        Patterns::Double(0, 1),
-        "With 'when slow': a reused tangent is rebuilt when an iteration "
-        "reduces the residual by less than this factor (0.1: rebuilt unless "
-        "each iteration gains a factor 10). Larger values keep a tangent "
-        "longer, at the price of more (cheaper) iterations: worth it where a "
-        "factorization costs many residual evaluations "
-        "(doc/swimming_3d_performance.md).");
       prm.declare_entry("Report iterations",
                         "false",
                         Patterns::Bool(),
@@ -84,7 +74,6 @@ namespace fdas
       max_iterations     = prm.get_integer("Newton maximum iterations");
       line_search        = prm.get_bool("Line search");
       tangent_choice     = prm.get("Tangent update");
-      rebuild_factor     = prm.get_double("Tangent rebuild factor");
       tangent_update =
         tangent_choice == "automatic" ? "every iteration" : tangent_choice;
       print_iterations = prm.get_bool("Report iterations");
@@ -143,11 +132,11 @@ namespace fdas
             fail("the residual norm is " + sci(norm));
           if (first_norm < 0)
             first_norm = norm;
-          // A reused tangent that reduces the residual by less than
-          // 'Tangent rebuild factor' per iteration is rebuilt (a fresh one
-          // converges quadratically).
+          // A reused tangent that reduces the residual by less than a factor
+          // 10 per iteration is rebuilt (a fresh one converges
+          // quadratically).
           const bool rebuild =
-            !tangent && iterations > 0 && norm > rebuild_factor * previous_norm;
+            !tangent && iterations > 0 && norm > 0.1 * previous_norm;
           if (print)
             report << "    Newton " << std::setw(2) << iterations
                    << ": residual " << sci(norm) << ", last update "

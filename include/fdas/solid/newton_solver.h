@@ -122,7 +122,6 @@ namespace fdas
 
     private:
       double       relative_tolerance = 1e-10, absolute_tolerance = 1e-12;
-      double       rebuild_factor   = 0.1;
       unsigned int max_iterations   = 25;
       bool         line_search      = true;
       bool         print_iterations = false;
