@@ -37,9 +37,16 @@ namespace fdas
   std::string
   memory_string(const double bytes)
   {
-    char buffer[32];
-    if (bytes >= 1e9)
-      std::snprintf(buffer, sizeof(buffer), "%.1f GB", bytes / 1e9);
+    // Three significant digits from 1 GB on (a 1.2 GB estimate against a
+    // 1.25 GB peak says too little), one decimal of MB below.
+    char         buffer[32];
+    const double gb = bytes / 1e9;
+    if (gb >= 100)
+      std::snprintf(buffer, sizeof(buffer), "%.0f GB", gb);
+    else if (gb >= 10)
+      std::snprintf(buffer, sizeof(buffer), "%.1f GB", gb);
+    else if (gb >= 1)
+      std::snprintf(buffer, sizeof(buffer), "%.2f GB", gb);
     else
       std::snprintf(buffer, sizeof(buffer), "%.1f MB", bytes / 1e6);
     return buffer;
