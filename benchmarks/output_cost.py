@@ -274,15 +274,27 @@ def render(zrows=None):
                      "%s %d from %s" % (s, SCENES[s][4], SCENES[s][5]) for s in SCENES) + ".")
         L.append("")
         after = [a for a in res if a["label"] == "after"]
-        if after:
-            worst = max(after, key=lambda a: a["share"])
-            L.append("**Target: output at the paper's intervals under %d %% of a run: %s** "
-                     "(after the change, default precision: %s; largest %.1f %%, %s)." % (
+        # The target is the pictures of the paper's scenes (prm/paper, which
+        # set a picture interval); FSI2 writes none, its interval is chosen here.
+        paper = [a for a in after if SCENES[a["scene"]][0].startswith("prm/paper/")]
+        other = [a for a in after if a not in paper]
+        if paper:
+            worst = max(paper, key=lambda a: a["share"])
+            L.append("**Target: output at the intervals of the paper's scenes under %d %% of "
+                     "a run: %s** (after the change, default precision: %s; largest %.1f %%, "
+                     "%s)." % (
                          100 * TARGET, "met" if worst["share"] < TARGET else "missed",
                          ", ".join("%s %.1f %% at %g%s" % (
                              a["scene"], 100 * a["share"], a["interval"],
-                             "" if a["share"] < TARGET else " (missed)") for a in after),
+                             "" if a["share"] < TARGET else " (missed)") for a in paper),
                          100 * worst["share"], worst["scene"]))
+        if other:
+            L.append("Not counted (no picture interval in the scene file or the paper; the "
+                     "interval is this benchmark's choice): %s." % ", ".join(
+                         "%s %.1f %% at %g, under %d %% from an interval of %.2g" % (
+                             a["scene"], 100 * a["share"], a["interval"], 100 * TARGET,
+                             a["min_interval"]) for a in other))
+        if after:
             L.append("")
         L += ["Statistics postprocessors (not pictures; every %d steps, in *step*):" %
               STATISTICS_INTERVAL, "",
