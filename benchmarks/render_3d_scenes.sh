@@ -42,6 +42,25 @@ run() {  # NAME PRM OVERRIDES: the scene with the overrides appended
   [ -n "$RENDER_ONLY" ] || "$FDAS" "$WORK/$1/$1.prm" > "$WORK/$1/run.log"
 }
 
+ephyra() {  # NAME PRM PNG: the ephyra's coarse run and its four panels
+  run "$1" "$2" "set End time = 2
+$SOLID_EVERY_STEP
+subsection Solid
+  subsection Geometry
+    subsection ephyra
+      set Global refinements = 1
+    end
+  end
+end
+subsection Fluid
+  subsection Grid
+    set Cells along x = 50
+  end
+end"
+  $R --output-dir "$WORK/$1/out" --scene ephyra --layout 3d \
+    --time 0.5,1,1.5,2 --columns 2 --edges --size 700x450 --png "$FIG/$3"
+}
+
 for scene in "$@"; do
   case $scene in
   plate)
@@ -81,41 +100,11 @@ end"
       --time 0.25,0.5,0.75,1,1.25,1.5,1.75,2 --columns 4 --glyphs 2 \
       --size 400x400 --png $FIG/fig12_jellyfish_bell_coarse_sections.png ;;
   ephyra)
-    run ephyra prm/paper/fig15_ephyra_radial_azimuthal.prm "set End time = 2
-$SOLID_EVERY_STEP
-subsection Solid
-  subsection Geometry
-    subsection ephyra
-      set Global refinements = 1
-    end
-  end
-end
-subsection Fluid
-  subsection Grid
-    set Cells along x = 50
-  end
-end"
-    $R --output-dir "$WORK/ephyra/out" --scene ephyra --layout 3d \
-      --time 0.5,1,1.5,2 --columns 2 --edges --size 700x450 \
-      --png $FIG/fig15_ephyra_radial_azimuthal_coarse.png ;;
+    ephyra ephyra prm/paper/fig15_ephyra_radial_azimuthal.prm \
+      fig15_ephyra_radial_azimuthal_coarse.png ;;
   ephyra-radial)
-    run ephyra-radial prm/paper/fig15_ephyra_radial_only.prm "set End time = 2
-$SOLID_EVERY_STEP
-subsection Solid
-  subsection Geometry
-    subsection ephyra
-      set Global refinements = 1
-    end
-  end
-end
-subsection Fluid
-  subsection Grid
-    set Cells along x = 50
-  end
-end"
-    $R --output-dir "$WORK/ephyra-radial/out" --scene ephyra --layout 3d \
-      --time 0.5,1,1.5,2 --columns 2 --edges --size 700x450 \
-      --png $FIG/fig15_ephyra_radial_only_coarse.png ;;
+    ephyra ephyra-radial prm/paper/fig15_ephyra_radial_only.prm \
+      fig15_ephyra_radial_only_coarse.png ;;
   *) echo "render_3d_scenes.sh: unknown scene '$scene' (plate, bell, ephyra, ephyra-radial)"
      exit 1 ;;
   esac
