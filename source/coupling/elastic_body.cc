@@ -67,13 +67,10 @@ namespace fdas
     MemoryBudget::Item
     ElasticBody<dim>::memory_item(const std::string &default_kernel) const
     {
-      const bool own_choice =
-        !(this->kernel_choice == "default" || this->kernel_choice.empty());
-      const std::string path =
-        own_choice ? this->path + "/Delta kernel" : "Coupling/Delta kernel";
+      const auto [kernel_name, parameter] =
+        this->kernel_and_parameter(default_kernel);
       const unsigned int width =
-        PluginRegistry<DeltaKernel<dim>>::create(
-          own_choice ? this->kernel_choice : default_kernel, path)
+        PluginRegistry<DeltaKernel<dim>>::create(kernel_name, parameter)
           ->support();
       const double cells = double(body.expected_n_cells()) /
                            Utilities::MPI::n_mpi_processes(body.communicator());

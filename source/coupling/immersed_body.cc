@@ -87,16 +87,23 @@ namespace fdas
 
 
     template <int dim>
+    std::pair<std::string, std::string>
+    ImmersedBody<dim>::kernel_and_parameter(
+      const std::string &default_kernel) const
+    {
+      if (kernel_choice == "default" || kernel_choice.empty())
+        return {default_kernel, "Coupling/Delta kernel"};
+      return {kernel_choice, path + "/Delta kernel"};
+    }
+
+
+    template <int dim>
     void
     ImmersedBody<dim>::select_kernel(const std::string &default_kernel)
     {
-      kernel = (kernel_choice == "default" || kernel_choice.empty()) ?
-                 default_kernel :
-                 kernel_choice;
-      exchange.select_kernel(kernel,
-                             kernel_choice == "default" ?
-                               "Coupling/Delta kernel" :
-                               path + "/Delta kernel");
+      const auto [name, parameter] = kernel_and_parameter(default_kernel);
+      kernel                       = name;
+      exchange.select_kernel(kernel, parameter);
     }
 
 

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fdas
@@ -224,6 +225,12 @@ namespace fdas
       /// Resolves 'Delta kernel = default' and selects it.
       void
       select_kernel(const std::string &default_kernel);
+
+      /// The kernel this body uses ('Delta kernel', or @p default_kernel
+      /// where that is 'default') and the parameter that names it, for
+      /// errors.
+      std::pair<std::string, std::string>
+      kernel_and_parameter(const std::string &default_kernel) const;
 
       /// The kernel reach, half its support in grid spacings times h.
       double
