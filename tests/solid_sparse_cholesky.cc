@@ -4,7 +4,11 @@
 // reused); an indefinite matrix is refused by the Cholesky factorization and
 // 'direct' then falls back to UMFPACK LU and still solves it; the LU
 // (SparseLU) solves indefinite matrices to round-off and analyzes a pattern
-// once.
+// once. 'lagged-direct' keeps a factor over later matrices as a Krylov
+// preconditioner: it solves them to its tolerance with one factorization,
+// factorizes again when the Krylov iterations exceed the limit, falls back to
+// LU for an indefinite matrix, and a solver restored from its checkpoint state
+// solves exactly as the original.
 #include <deal.II/base/quadrature_lib.h>
 
 #include <deal.II/dofs/dof_handler.h>
@@ -18,10 +22,13 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <fdas/core/checkpoint.h>
 #include <fdas/core/input_error.h>
 #include <fdas/solid/linear_solver.h>
 #include <fdas/solid/sparse_cholesky.h>
 #include <fdas/solid/sparse_lu.h>
+
+#include <sstream>
 
 #include "tests.h"
 
@@ -220,5 +227,97 @@ main(int argc, char **argv)
           << solver.n_lu << " LU" << std::endl;
   check(solver.n_cholesky == 1 && solver.n_lu == 1,
         "'direct' used Cholesky, then fell back to LU");
+
+  // 'lagged-direct': the mass coefficient drifts by 0.5 % per matrix (a
+  // tangent from step to step); tolerance 1e-8, at most 10 iterations.
+  {
+    Solid::LinearSolver lagged;
+    lagged.set_method("lagged-direct", 1e-8, 10);
+    lagged.initialize(modes, MPI_COMM_WORLD);
+    TrilinosWrappers::SparseMatrix C;
+    C.reinit(all, all, dsp, MPI_COMM_WORLD);
+    bool         all_solved = true;
+    double       worst      = 0;
+    const double c0         = 4e4;
+    for (unsigned int k = 0; k < 6; ++k)
+      {
+        assemble(dh, constraints, c0 * (1 - 0.005 * k), 0, C);
+        lagged.set_matrix(C);
+        x = 0;
+        lagged.solve(x, b);
+        const double res = relative_residual(C, x, b);
+        worst            = std::max(worst, res);
+        all_solved       = all_solved && res < 1e-8;
+      }
+    check(all_solved,
+          "'lagged-direct' solves 6 drifting matrices to 1e-8",
+          std::to_string(worst));
+    deallog << "lagged-direct: " << lagged.n_cholesky << " Cholesky, "
+            << lagged.n_exact_solves << " solves with the matrix's factor, "
+            << lagged.n_lagged_solves << " preconditioned" << std::endl;
+    check(lagged.n_cholesky == 1 && lagged.n_exact_solves == 1 &&
+            lagged.n_lagged_solves == 5 && lagged.n_iterations > 0 &&
+            lagged.n_iterations <= 5 * 10,
+          "'lagged-direct' factorized once, later matrices by CG with that "
+          "factor");
+
+    // A checkpoint of its state, restored into a new solver over a matrix
+    // with other values: the next solve is the original's, bit for bit.
+    std::ostringstream  out;
+    std::vector<double> values = lagged.factored_values();
+    {
+      OutputArchive ar(out);
+      ar           &lagged;
+    }
+    assemble(dh, constraints, c0 * 0.97, 0, C);
+    lagged.set_matrix(C);
+    TrilinosWrappers::MPI::Vector x_original(b), x_restored(b);
+    x_original = 0;
+    lagged.solve(x_original, b);
+    Solid::LinearSolver restored;
+    restored.set_method("lagged-direct", 1e-8, 10);
+    restored.initialize(modes, MPI_COMM_WORLD);
+    {
+      std::istringstream in(out.str());
+      InputArchive       ar(in);
+      ar                &restored;
+    }
+    restored.restore(C, values);
+    x_restored = 0;
+    restored.solve(x_restored, b);
+    x_restored -= x_original;
+    check(values.size() == C.n_nonzero_elements() &&
+            x_restored.linfty_norm() == 0 && restored.n_lagged_solves == 1,
+          "a restored 'lagged-direct' solves as the original",
+          std::to_string(x_restored.linfty_norm()));
+
+    // A large change: CG needs more than the limit; the next solve
+    // factorizes the new matrix and is exact.
+    const unsigned int cholesky_before = lagged.n_cholesky;
+    for (const double c : {1e3, 1e3})
+      {
+        assemble(dh, constraints, c, 0, C);
+        lagged.set_matrix(C);
+        x = 0;
+        lagged.solve(x, b);
+        check(relative_residual(C, x, b) < 1e-8,
+              "'lagged-direct' solves K + 1000 M after K + 40000 M");
+      }
+    check(lagged.n_cholesky == cholesky_before + 1,
+          "a slow preconditioned solve makes the next solve factorize",
+          std::to_string(lagged.n_cholesky - cholesky_before));
+
+    // Indefinite: CG with the Cholesky factor fails; the matrix is
+    // factorized (LU) and solved to round-off.
+    assemble(dh, constraints, 4e4, 1e8, C);
+    lagged.set_matrix(C);
+    x = 0;
+    lagged.solve(x, b);
+    const double res = relative_residual(C, x, b);
+    check(res < 1e-10 && lagged.n_lu == 1,
+          "'lagged-direct' falls back to an LU factor for an indefinite "
+          "matrix",
+          std::to_string(res));
+  }
   return n_failed_checks() != 0;
 }

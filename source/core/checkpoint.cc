@@ -310,10 +310,17 @@ namespace fdas
     bool
     may_change(const std::string &entry)
     {
+      // A solid's assembly threads (in any solid's section) give the same
+      // results for every count.
+      const std::string threads = "/Solver/Assembly threads";
+      const bool        assembly_threads =
+        entry.size() > threads.size() &&
+        entry.compare(entry.size() - threads.size(), threads.size(), threads) ==
+          0;
       return entry == "End time" || entry == "Output/Directory" ||
              entry == "Output/Verbosity" ||
              entry == "Output/Terminal interval" || entry == "Fluid/Threads" ||
-             entry.rfind("Checkpoint/", 0) == 0;
+             assembly_threads || entry.rfind("Checkpoint/", 0) == 0;
     }
   } // namespace
 
@@ -340,8 +347,8 @@ namespace fdas
                              "the same computation: restore the value, or "
                              "start a new run without --resume (only End "
                              "time, Output/Verbosity, Output/Terminal "
-                             "interval, Fluid/Threads and Checkpoint/* may "
-                             "change)");
+                             "interval, Fluid/Threads, Solver/Assembly "
+                             "threads and Checkpoint/* may change)");
       }
     for (const auto &[entry, value] : a)
       if (!may_change(entry) && b.find(entry) == b.end())

@@ -1020,6 +1020,14 @@ namespace fdas
             if (ls.n_cholesky + ls.n_lu > 0)
               pcout << "; factorizations " << ls.n_cholesky << " Cholesky, "
                     << ls.n_lu << " LU";
+            if (ls.method() == "lagged-direct")
+              pcout << (ls.n_mumps > 0 ?
+                          "; factorizations " + std::to_string(ls.n_mumps) +
+                            " MUMPS" :
+                          std::string())
+                    << "; solves " << ls.n_exact_solves
+                    << " with the tangent's factor, " << ls.n_lagged_solves
+                    << " preconditioned by an earlier one";
             pcout << "\n";
           }
         if (fluid_solver)

@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/parallel.h>
 
 #include <fdas/coupling/kernel_interpolation.h>
 
@@ -109,7 +110,8 @@ namespace fdas
     KernelInterpolation<dim>::reinit(
       const Fluid::Lattice<dim>             &L,
       const std::vector<dealii::Point<dim>> &markers,
-      const MPI_Comm                         comm)
+      const MPI_Comm                         comm,
+      const unsigned int                     n_threads)
     {
       AssertThrow(the_kernel,
                   dealii::ExcMessage(
@@ -119,32 +121,41 @@ namespace fdas
       inv_hd   = std::pow(L.h, -double(dim));
       offsets.resize(n_mark * dim * width);
       weights.resize(n_mark * dim * width);
-      for (std::size_t m = 0; m < n_mark; ++m)
-        {
-          AssertThrow(support_inside(L, markers[m]),
-                      dealii::ExcMessage(outside_message(L, markers[m], m)));
-          for (unsigned int a = 0; a < dim; ++a)
-            {
-              const double s    = (markers[m][a] - L.first_point[a]) / L.h;
-              const int    base = support_begin(L, markers[m][a], a);
-              for (unsigned int j = 0; j < width; ++j)
-                {
-                  int l = base + int(j);
-                  if (L.period[a] > 0)
-                    l = ((l % int(L.period[a])) + int(L.period[a])) %
-                        int(L.period[a]);
-                  const int         st = l - L.first_index[a] + int(L.n_ghost);
-                  const std::size_t k  = (m * dim + a) * width + j;
-                  // Points of another rank's slab get zero weight here (owner
-                  // computes).
-                  const bool owned =
-                    (l >= L.owned_begin[a] && l < L.owned_end[a]);
-                  offsets[k] = owned ? std::size_t(st) * L.stride[a] : 0;
-                  weights[k] =
-                    owned ? the_kernel->phi(s - (base + int(j))) : 0.0;
-                }
-            }
-        }
+      auto markers_in = [&](const std::size_t begin, const std::size_t end) {
+        for (std::size_t m = begin; m < end; ++m)
+          {
+            AssertThrow(support_inside(L, markers[m]),
+                        dealii::ExcMessage(outside_message(L, markers[m], m)));
+            for (unsigned int a = 0; a < dim; ++a)
+              {
+                const double s    = (markers[m][a] - L.first_point[a]) / L.h;
+                const int    base = support_begin(L, markers[m][a], a);
+                for (unsigned int j = 0; j < width; ++j)
+                  {
+                    int l = base + int(j);
+                    if (L.period[a] > 0)
+                      l = ((l % int(L.period[a])) + int(L.period[a])) %
+                          int(L.period[a]);
+                    const int st        = l - L.first_index[a] + int(L.n_ghost);
+                    const std::size_t k = (m * dim + a) * width + j;
+                    // Points of another rank's slab get zero weight here (owner
+                    // computes).
+                    const bool owned =
+                      (l >= L.owned_begin[a] && l < L.owned_end[a]);
+                    offsets[k] = owned ? std::size_t(st) * L.stride[a] : 0;
+                    weights[k] =
+                      owned ? the_kernel->phi(s - (base + int(j))) : 0.0;
+                  }
+              }
+          }
+      };
+      if (n_threads > 1 && n_mark > 512)
+        dealii::parallel::apply_to_subranges(std::size_t(0),
+                                             n_mark,
+                                             markers_in,
+                                             256);
+      else
+        markers_in(0, n_mark);
     }
 
 

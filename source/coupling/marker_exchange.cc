@@ -116,7 +116,10 @@ namespace fdas
             n_slots = 0; // nothing usable until the next reinit()
           AssertThrow(outside.empty(), dealii::ExcMessage(outside));
           for (unsigned int s = 0; s < n_slots; ++s)
-            interp[s].reinit(lattices[s], positions, MPI_COMM_SELF);
+            interp[s].reinit(lattices[s],
+                             positions,
+                             MPI_COMM_SELF,
+                             fluid.threads());
           n_recv = n_local;
           n_sent = 0;
           send_index.clear();

@@ -1,12 +1,15 @@
 #include <deal.II/base/function_parser.h>
+#include <deal.II/base/multithread_info.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
+#include <deal.II/base/work_stream.h>
 
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q_eulerian.h>
+#include <deal.II/grid/filtered_iterator.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_cg.h>
@@ -21,6 +24,7 @@
 #include <fdas/core/input_error.h>
 #include <fdas/core/memory_estimate.h>
 #include <fdas/core/parsed_function.h>
+#include <fdas/solid/matrix_values.h>
 #include <fdas/solid/solid_body.h>
 
 #include <algorithm>
@@ -169,6 +173,15 @@ namespace fdas
           "shows where this happened. Solid-only scenes: a coupled step "
           "is taken in one piece.");
         LinearSolver::declare_parameters(prm);
+        prm.declare_entry(
+          "Assembly threads",
+          "1",
+          Patterns::Integer(1, 256),
+          "Threads per MPI rank for the assembly of the residual and the "
+          "tangent (deal.II's WorkStream). The cells' contributions are "
+          "added in one order, so the results are the same for every "
+          "count. Follower pressures ('Loads') are assembled on one "
+          "thread.");
         prm.leave_subsection();
 
         Loads<dim>::declare_parameters(prm);
@@ -306,6 +319,11 @@ namespace fdas
         newton.parse_parameters(prm);
         linear.parse_parameters(prm);
         max_step_halvings = prm.get_integer("Maximum step halvings");
+        assembly_threads  = prm.get_integer("Assembly threads");
+        // deal.II's task scheduler runs WorkStream; MPI_InitFinalize
+        // limited it to one thread.
+        if (assembly_threads > MultithreadInfo::n_threads())
+          MultithreadInfo::set_thread_limit(assembly_threads);
         prm.leave_subsection();
 
         loads.parse_parameters(prm, section);
@@ -349,7 +367,7 @@ namespace fdas
       // several.
       const unsigned int ranks =
         Utilities::MPI::n_mpi_processes(mpi_communicator);
-      const bool   direct = (method == "direct");
+      const bool   direct = (method == "direct" || method == "lagged-direct");
       const double whole  = (dim == 2 ? 1.6e3 : 4.8e3);
       double       owned  = 0;
       if (dim == 2)
@@ -362,6 +380,11 @@ namespace fdas
           if (direct)
             owned *= std::max(1.0, std::cbrt(double(n) / 1e5));
         }
+      // 'lagged-direct' keeps the values of the factorized tangent (about
+      // 2 (2D) / 3 (3D) x 3^dim x 8 bytes per vertex, about one vertex per
+      // cell).
+      if (method == "lagged-direct")
+        owned += (dim == 2 ? 0.3e3 : 2e3);
       return whole * double(n) + owned * double(n) / ranks;
     }
 
@@ -384,7 +407,7 @@ namespace fdas
       const std::size_t n          = expected_n_cells();
       const std::string parameters = geometry->resolution_parameters();
       std::string       remedy     = "use fewer cells";
-      if (linear.method() == "direct" && n > 0)
+      if (linear.is_direct() && n > 0)
         {
           remedy += ", 'Linear solver = cg-amg' in " + section +
                     "/Solver (about " +
@@ -805,103 +828,186 @@ namespace fdas
         tangent = 0;
       residual = 0;
 
-      const QGauss<dim>  quadrature(2);
-      const QGauss<dim>  center(1);
-      FEValues<dim>      fe_values(mapping,
-                              fe,
-                              quadrature,
-                              update_gradients | update_JxW_values);
-      FEValues<dim>      fe_center(mapping,
-                              fe,
-                              center,
-                              update_gradients | update_JxW_values);
       const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
-      const unsigned int n_q           = quadrature.size();
-      FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell);
-      Vector<double>     cell_residual(dofs_per_cell), local_u(dofs_per_cell);
-      std::vector<types::global_dof_index> dofs(dofs_per_cell);
-      std::vector<unsigned int>            component(dofs_per_cell);
+      const unsigned int n_base        = dofs_per_cell / dim;
+      // 2^dim Gauss points and the cell centre.
+      const unsigned int        n_q = 1u << dim, n_points = n_q + 1;
+      std::vector<unsigned int> component(dofs_per_cell), base(dofs_per_cell);
       for (unsigned int i = 0; i < dofs_per_cell; ++i)
-        component[i] = fe.system_to_component_index(i).first;
-      std::vector<Tensor<1, dim>>  grad(dofs_per_cell);
-      MaterialModel::Response<dim> response;
-      bool                         valid  = true;
-      double                       energy = 0;
+        {
+          component[i] = fe.system_to_component_index(i).first;
+          base[i]      = fe.system_to_component_index(i).second;
+        }
+      // The reference configuration does not move: its shape gradients and
+      // JxW, once.
+      if (reference_JxW.empty())
+        {
+          const QGauss<dim> quadrature(2);
+          const QGauss<dim> center(1);
+          FEValues<dim>     fe_values(mapping,
+                                  fe,
+                                  quadrature,
+                                  update_gradients | update_JxW_values);
+          FEValues<dim>     fe_center(mapping,
+                                  fe,
+                                  center,
+                                  update_gradients | update_JxW_values);
+          const std::size_t n_cells = triangulation.n_active_cells();
+          reference_JxW.resize(n_cells * n_points);
+          reference_gradients.resize(n_cells * n_points * n_base);
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            if (cell->is_locally_owned())
+              {
+                const std::size_t p0 = cell->active_cell_index() * n_points;
+                fe_values.reinit(cell);
+                fe_center.reinit(cell);
+                for (unsigned int q = 0; q < n_points; ++q)
+                  {
+                    const FEValues<dim> &fev =
+                      (q < n_q ? fe_values : fe_center);
+                    const unsigned int qq = (q < n_q ? q : 0);
+                    reference_JxW[p0 + q] = fev.JxW(qq);
+                    for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                      if (component[i] == 0)
+                        reference_gradients[(p0 + q) * n_base + base[i]] =
+                          fev.shape_grad(i, qq);
+                  }
+              }
+        }
+      bool   valid  = true;
+      double energy = 0;
 
-      // One quadrature pass: the distortional part at the Gauss points, the
-      // volumetric part at the cell centre.
-      auto integrate = [&](FEValues<dim>                           &fev,
-                           const unsigned int                       q,
+      // Per thread: the cell's displacements and the material's response.
+      struct Scratch
+      {
+        explicit Scratch(const unsigned int n)
+          : local_u(n)
+        {}
+        Vector<double>               local_u;
+        MaterialModel::Response<dim> response;
+      };
+      // Per cell: what goes into the global tangent and residual.
+      struct Copy
+      {
+        explicit Copy(const unsigned int n)
+          : cell_matrix(n, n)
+          , cell_residual(n)
+          , dofs(n)
+        {}
+        FullMatrix<double>                   cell_matrix;
+        Vector<double>                       cell_residual;
+        std::vector<types::global_dof_index> dofs;
+        double                               energy = 0;
+        bool                                 valid  = true;
+      };
+
+      // One point: the distortional part at the Gauss points, the volumetric
+      // part at the cell centre.
+      auto integrate = [&](Scratch                                 &sc,
+                           Copy                                    &cp,
+                           const std::size_t                        point,
                            const Actuation::ActiveStrainValue<dim> &fa,
                            const MaterialModel::EnergyPart          part,
                            const types::material_id                 id) {
-        for (unsigned int i = 0; i < dofs_per_cell; ++i)
-          grad[i] = fev.shape_grad(i, q);
-        Tensor<2, dim> F = unit_symmetric_tensor<dim>();
+        const Tensor<1, dim> *grad_base = &reference_gradients[point * n_base];
+        Tensor<2, dim>        F         = unit_symmetric_tensor<dim>();
         for (unsigned int j = 0; j < dofs_per_cell; ++j)
           for (unsigned int d = 0; d < dim; ++d)
-            F[component[j]][d] += local_u(j) * grad[j][d];
+            F[component[j]][d] += sc.local_u(j) * grad_base[base[j]][d];
         if (!(determinant(F) > 0))
           {
-            valid = false;
+            cp.valid = false;
             return;
           }
+        auto &response = sc.response;
         material->evaluate(
           F, fa.Fa_inverse, fa.det_Fa, id, part, want_tangent, response);
-        const double JxW = fev.JxW(q);
-        energy += response.energy * JxW;
+        const double JxW = reference_JxW[point];
+        cp.energy += response.energy * JxW;
         for (unsigned int i = 0; i < dofs_per_cell; ++i)
-          cell_residual(i) += (response.P[component[i]] * grad[i]) * JxW;
+          cp.cell_residual(i) +=
+            (response.P[component[i]] * grad_base[base[i]]) * JxW;
         if (want_tangent)
           for (unsigned int j = 0; j < dofs_per_cell; ++j)
             {
+              const Tensor<1, dim> &grad_j = grad_base[base[j]];
               // A : grad N_j, contracted over the last two indices.
               Tensor<2, dim> AgradNj;
               for (unsigned int a = 0; a < dim; ++a)
                 for (unsigned int b = 0; b < dim; ++b)
                   for (unsigned int l = 0; l < dim; ++l)
                     AgradNj[a][b] +=
-                      response.A[a][b][component[j]][l] * grad[j][l];
+                      response.A[a][b][component[j]][l] * grad_j[l];
               for (unsigned int i = 0; i < dofs_per_cell; ++i)
-                cell_matrix(i, j) += (AgradNj[component[i]] * grad[i]) * JxW;
+                cp.cell_matrix(i, j) +=
+                  (AgradNj[component[i]] * grad_base[base[i]]) * JxW;
             }
       };
 
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            cell->get_dof_values(u_ghosted, local_u);
-            cell_matrix              = 0;
-            cell_residual            = 0;
-            const unsigned int index = cell->active_cell_index();
-            fe_values.reinit(cell);
-            for (unsigned int q = 0; q < n_q; ++q)
-              integrate(fe_values,
-                        q,
-                        fa_gauss[index * n_q + q],
-                        MaterialModel::EnergyPart::distortional,
-                        cell->material_id());
-            fe_center.reinit(cell);
-            integrate(fe_center,
-                      0,
-                      fa_center[index],
-                      MaterialModel::EnergyPart::volumetric,
+      auto worker =
+        [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
+            Scratch                                              &sc,
+            Copy                                                 &cp) {
+          cp.cell_matrix   = 0;
+          cp.cell_residual = 0;
+          cp.energy        = 0;
+          cp.valid         = true;
+          cell->get_dof_values(u_ghosted, sc.local_u);
+          const unsigned int index = cell->active_cell_index();
+          for (unsigned int q = 0; q < n_q; ++q)
+            integrate(sc,
+                      cp,
+                      index * n_points + q,
+                      fa_gauss[index * n_q + q],
+                      MaterialModel::EnergyPart::distortional,
                       cell->material_id());
-            loads.add_follower_pressure(cell,
-                                        mapping,
-                                        local_u,
-                                        load_time,
-                                        want_tangent,
-                                        cell_matrix,
-                                        cell_residual);
-            cell->get_dof_indices(dofs);
-            if (want_tangent)
-              constraints.distribute_local_to_global(
-                cell_matrix, cell_residual, dofs, tangent, residual);
-            else
-              constraints.distribute_local_to_global(cell_residual,
-                                                     dofs,
-                                                     residual);
+          integrate(sc,
+                    cp,
+                    index * n_points + n_q,
+                    fa_center[index],
+                    MaterialModel::EnergyPart::volumetric,
+                    cell->material_id());
+          loads.add_follower_pressure(cell,
+                                      mapping,
+                                      sc.local_u,
+                                      load_time,
+                                      want_tangent,
+                                      cp.cell_matrix,
+                                      cp.cell_residual);
+          cell->get_dof_indices(cp.dofs);
+        };
+      // In cell order whatever the thread count (WorkStream's copier runs
+      // in the order of the cells): the sums, and so the results, do not
+      // depend on it.
+      auto copier = [&](const Copy &cp) {
+        energy += cp.energy;
+        valid = valid && cp.valid;
+        if (want_tangent)
+          constraints.distribute_local_to_global(
+            cp.cell_matrix, cp.cell_residual, cp.dofs, tangent, residual);
+        else
+          constraints.distribute_local_to_global(cp.cell_residual,
+                                                 cp.dofs,
+                                                 residual);
+      };
+
+      using CellFilter =
+        FilteredIterator<typename DoFHandler<dim>::active_cell_iterator>;
+      const CellFilter begin(IteratorFilters::LocallyOwnedCell(),
+                             dof_handler.begin_active()),
+        end(IteratorFilters::LocallyOwnedCell(), dof_handler.end());
+      Scratch scratch(dofs_per_cell);
+      Copy    copy(dofs_per_cell);
+      // The follower-pressure faces share one FEFaceValues (Loads): one
+      // thread then.
+      if (assembly_threads > 1 && !loads.has_follower_pressures())
+        WorkStream::run(
+          begin, end, worker, copier, scratch, copy, 2 * assembly_threads, 8);
+      else
+        for (auto cell = begin; cell != end; ++cell)
+          {
+            worker(cell, scratch, copy);
+            copier(copy);
           }
       residual.compress(VectorOperation::add);
       if (want_tangent)
@@ -967,18 +1073,13 @@ namespace fdas
         &newton_iterations &substeps_last_step;
       if (newton.has_tangent())
         {
-          const Epetra_CrsMatrix &A = tangent.trilinos_matrix();
-          std::vector<double>     values;
-          values.reserve(A.NumMyNonzeros());
-          for (int row = 0; row < A.NumMyRows(); ++row)
-            {
-              int     n = 0;
-              double *v = nullptr;
-              int    *c = nullptr;
-              A.ExtractMyRowView(row, n, v, c);
-              values.insert(values.end(), v, v + n);
-            }
-          ar &values;
+          std::vector<double> values = matrix_values(tangent);
+          ar                 &values;
+        }
+      if (linear.method() == "lagged-direct")
+        {
+          std::vector<double> factored = linear.factored_values();
+          ar                 &factored;
         }
     }
 
@@ -998,26 +1099,18 @@ namespace fdas
       update_active_strain(outer_t1);
       if (newton.has_tangent())
         {
-          std::vector<double> values;
-          ar                 &values;
           // The sparsity is the scene's: the values go back into it in
           // order.
-          const Epetra_CrsMatrix &A = tangent.trilinos_matrix();
-          AssertThrow(values.size() == std::size_t(A.NumMyNonzeros()),
-                      ExcMessage("checkpoint: the solid's tangent has another "
-                                 "sparsity than the scene's"));
-          std::size_t k = 0;
-          for (int row = 0; row < A.NumMyRows(); ++row)
-            {
-              int     n = 0;
-              double *v = nullptr;
-              int    *c = nullptr;
-              A.ExtractMyRowView(row, n, v, c);
-              std::copy(values.begin() + k, values.begin() + k + n, v);
-              k += n;
-            }
-          linear.set_matrix(tangent);
+          std::vector<double> values;
+          ar                 &values;
+          set_matrix_values(tangent, values, "the solid's tangent");
         }
+      // The linear solver's state goes with the tangent (restore() sets it
+      // as the next solve of the uninterrupted run finds it).
+      std::vector<double> factored;
+      if (linear.method() == "lagged-direct")
+        ar &factored;
+      linear.restore(tangent, factored);
     }
 
 

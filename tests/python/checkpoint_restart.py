@@ -13,14 +13,17 @@ ranks:
   state.bin, every field and history at full precision), the same statistics.txt
   byte for byte, the same ParaView series (.pvd) and last snapshot files.
 On one rank also the coarse jellyfish bell (18 steps), whose indefinite tangents
-take the 'direct' solver's LU path (resumed with LU from the start).
+take the 'direct' solver's LU path (resumed with LU from the start), and the same
+bell with 'lagged-direct' (the factor of an earlier tangent restored) and a threaded
+assembly; and the bell assembled on two threads is the bell on one, byte for byte.
 For the coupled scene also:
 - a run killed with SIGKILL in the middle of its second checkpoint (after the data,
   before the swap: FDAS_TEST_KILL_IN_CHECKPOINT=2) resumes from the first one, and ends
   bit-identical too;
 and on one rank (the rest does not depend on the rank count):
 - resuming with a .prm that changes the discretization is refused (exit 1) naming the
-  entry; one that changes only End time is accepted and continues;
+  entry; one that changes only End time (and the solid's assembly threads) is accepted
+  and continues;
 - resuming on another number of ranks is refused naming the count; a directory without
   a checkpoint is refused, and so is a truncated state.bin (before its header's sizes
   are allocated).
@@ -142,6 +145,18 @@ subsection Checkpoint
   set At end   = true
 end
 """
+    # The same with 'lagged-direct' (GMRES preconditioned by the LU factor of an
+    # earlier tangent: the checkpoint holds that tangent's values, and the resumed
+    # run factorizes them) and a threaded assembly.
+    SCENES["bell-lagged"] = SCENES["bell"] + """
+subsection Solid
+  subsection Solver
+    set Linear solver = lagged-direct
+    set Linear solver tolerance = 1e-6
+    set Assembly threads = 2
+  end
+end
+"""
 
 # On several ranks 'direct' is MUMPS, whose parallel factorization schedules its work
 # dynamically: two uninterrupted runs already differ in the last digits (from the first
@@ -247,6 +262,18 @@ for name, text in SCENES.items():
     same_files(full, cut, "%s: resumed run bit-identical to the uninterrupted one "
                "(state, statistics.txt, series, last snapshot)" % name)
 
+# The threaded assembly adds the cells in one order: the bell assembled on two
+# threads is the bell assembled on one, bit for bit.
+if RANKS == 1:
+    threads = os.path.join(WORK, "bell-threads")
+    p = run([write_scene("bell-threads", SCENES["bell"] + override_block(
+        "Solid/Solver/Assembly threads", 2), threads)])
+    check(p.returncode == 0 and all(
+        same_content(os.path.join(WORK, "bell-full", f), os.path.join(threads, f))
+        for f in ("statistics.txt", os.path.join("checkpoint", "state.bin"))),
+          "bell: 'Assembly threads = 2' ends in the state (checkpoint state.bin) and "
+          "statistics.txt of one thread, byte for byte")
+
 # Killed inside its second checkpoint (step 14): the first one (step 7) remains.
 text = SCENES["coupled"]
 killed = os.path.join(WORK, "coupled-killed")
@@ -273,11 +300,13 @@ changed = write_scene("coupled-refined", set_entry(text, "Cells along x", 110), 
 p = run(["--resume", full, changed])
 check(p.returncode == 1 and "Fluid/Grid/Cells along x" in p.stderr,
       "a changed grid is refused: " + fdas_lines(p.stderr))
-longer = write_scene("coupled-longer", set_entry(text, "End time", 0.2), full)
+longer = write_scene("coupled-longer", set_entry(text, "End time", 0.2) + override_block(
+    "Solid/Solver/Assembly threads", 2), full)
 p = run(["--resume", full, longer])
 rows = [l for l in open(os.path.join(full, "statistics.txt")) if l.strip() and not l.startswith("#")]
 check(p.returncode == 0 and abs(float(rows[-1].split()[1]) - 0.2) < 1e-9 and info_step(full) == 20,
-      "a larger End time continues the finished run to t = 0.2 (step 20)")
+      "a larger End time (and other assembly threads) continues the finished run to "
+      "t = 0.2 (step 20)")
 
 # Another number of ranks, or no checkpoint: refused.
 other = 1 if RANKS > 1 else 2

@@ -57,12 +57,15 @@ namespace fdas
        * Computes the weights of @p markers (lab coordinates) on @p lattice.
        * In parallel (slabs), pass the same markers on every rank of @p comm:
        * each rank keeps the support points it owns, spread() adds only to
-       * them and interpolate() sums the parts over @p comm.
+       * them and interpolate() sums the parts over @p comm. With
+       * @p n_threads > 1 the markers go in chunks to deal.II's task scheduler
+       * (each marker's weights are its own: the result is the same).
        */
       void
       reinit(const Fluid::Lattice<dim>             &lattice,
              const std::vector<dealii::Point<dim>> &markers,
-             const MPI_Comm                         comm = MPI_COMM_SELF);
+             const MPI_Comm                         comm      = MPI_COMM_SELF,
+             const unsigned int                     n_threads = 1);
 
       /// values[m] = interpolated @p field at marker m (collective over the
       /// reinit() communicator).

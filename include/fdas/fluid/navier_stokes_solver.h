@@ -279,6 +279,14 @@ namespace fdas
         return Re;
       }
 
+      /// 'Threads': threads per rank for the fluid's passes (and the
+      /// coupling's kernel weights).
+      unsigned int
+      threads() const
+      {
+        return n_threads;
+      }
+
       /// The type of face @p f (0: x-, 1: x+, 2: y-, ...).
       BoundaryType
       boundary_type(const unsigned int f) const

@@ -62,6 +62,14 @@ namespace fdas
         return body_force || !tractions.empty();
       }
 
+      /// Whether a follower pressure is set (its assembly is not thread-safe:
+      /// one FEFaceValues).
+      bool
+      has_follower_pressures() const
+      {
+        return !pressures.empty();
+      }
+
       /// Adds the body force and dead tractions at time @p t to @p load
       /// (constrained rows get nothing).
       void

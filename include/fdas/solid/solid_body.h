@@ -473,7 +473,9 @@ namespace fdas
         initial_velocity;
       bool                   pin_rigid_modes = false;
       TimeIntegrator::Scheme scheme          = TimeIntegrator::Scheme::implicit;
-      unsigned int           max_step_halvings  = 4;
+      unsigned int           max_step_halvings = 4;
+      /// 'Solver/Assembly threads'.
+      unsigned int           assembly_threads   = 1;
       unsigned int           substeps_last_step = 0;
       dealii::Tensor<1, dim> gravity;
       NewtonSolver           newton;
@@ -500,6 +502,11 @@ namespace fdas
       StepTerms      terms;
       TimeIntegrator integrator;
       std::vector<Actuation::ActiveStrainValue<dim>> fa_gauss, fa_center;
+      /// Per locally owned cell, at its 2^dim Gauss points and its centre:
+      /// JxW and the gradients of the scalar shape functions in the reference
+      /// configuration (made at the first assembly).
+      std::vector<double>                 reference_JxW;
+      std::vector<dealii::Tensor<1, dim>> reference_gradients;
       // The Gauss points and cell centres with their body coordinates
       // (computed at the first actuation update).
       std::vector<dealii::Point<dim>>             points_gauss, points_center;
