@@ -6,9 +6,10 @@
 // (SparseLU) solves indefinite matrices to round-off and analyzes a pattern
 // once. 'lagged-direct' keeps a factor over later matrices as a Krylov
 // preconditioner: it solves them to its tolerance with one factorization,
-// factorizes again when the Krylov iterations exceed the limit, falls back to
-// LU for an indefinite matrix, and a solver restored from its checkpoint state
-// solves exactly as the original.
+// accepts a solve that needs more iterations than the limit and factorizes at
+// the next, falls back at once to a factorization (LU) for an indefinite
+// matrix, and a solver restored from its checkpoint state (with a stale or a
+// current factor) solves exactly as the original.
 #include <deal.II/base/quadrature_lib.h>
 
 #include <deal.II/dofs/dof_handler.h>
@@ -291,32 +292,74 @@ main(int argc, char **argv)
           "a restored 'lagged-direct' solves as the original",
           std::to_string(x_restored.linfty_norm()));
 
-    // A large change: CG needs more than the limit; the next solve
-    // factorizes the new matrix and is exact.
-    const unsigned int cholesky_before = lagged.n_cholesky;
-    for (const double c : {1e3, 1e3})
-      {
-        assemble(dh, constraints, c, 0, C);
-        lagged.set_matrix(C);
-        x = 0;
-        lagged.solve(x, b);
-        check(relative_residual(C, x, b) < 1e-8,
-              "'lagged-direct' solves K + 1000 M after K + 40000 M");
-      }
-    check(lagged.n_cholesky == cholesky_before + 1,
-          "a slow preconditioned solve makes the next solve factorize",
-          std::to_string(lagged.n_cholesky - cholesky_before));
+    // A larger change (K + 8000 M against the factor of K + 40000 M): CG
+    // converges, in more iterations than the limit (16 of at most 20); the
+    // solve is accepted, and the next solve factorizes.
+    const unsigned int cholesky_before = lagged.n_cholesky,
+                       lagged_before   = lagged.n_lagged_solves,
+                       exact_before    = lagged.n_exact_solves,
+                       its_before      = lagged.n_iterations;
+    assemble(dh, constraints, 8e3, 0, C);
+    lagged.set_matrix(C);
+    x = 0;
+    lagged.solve(x, b);
+    const unsigned int its = lagged.n_iterations - its_before;
+    check(relative_residual(C, x, b) < 1e-8 &&
+            lagged.n_cholesky == cholesky_before &&
+            lagged.n_lagged_solves == lagged_before + 1 && its > 10 &&
+            its <= 20,
+          "K + 8000 M: solved by CG with the old factor in more iterations "
+          "than the limit, no factorization",
+          std::to_string(its));
+    x = 0;
+    lagged.solve(x, b);
+    check(relative_residual(C, x, b) < 1e-12 &&
+            lagged.n_cholesky == cholesky_before + 1 &&
+            lagged.n_exact_solves == exact_before + 1,
+          "the next solve factorizes K + 8000 M and solves it exactly");
 
-    // Indefinite: CG with the Cholesky factor fails; the matrix is
-    // factorized (LU) and solved to round-off.
+    // A checkpoint while the factor is the current matrix's (no new matrix
+    // since): the restored solver's next solve is exact, as the original's.
+    {
+      std::ostringstream  out2;
+      std::vector<double> values2 = lagged.factored_values();
+      {
+        OutputArchive ar(out2);
+        ar           &lagged;
+      }
+      x_original = 0;
+      lagged.solve(x_original, b);
+      Solid::LinearSolver restored2;
+      restored2.set_method("lagged-direct", 1e-8, 10);
+      restored2.initialize(modes, MPI_COMM_WORLD);
+      {
+        std::istringstream in(out2.str());
+        InputArchive       ar(in);
+        ar                &restored2;
+      }
+      restored2.restore(C, values2);
+      x_restored = 0;
+      restored2.solve(x_restored, b);
+      x_restored -= x_original;
+      check(x_restored.linfty_norm() == 0 && restored2.n_exact_solves == 1 &&
+              restored2.n_lagged_solves == 0,
+            "restored with a current factor: the next solve is exact, as "
+            "the original's",
+            std::to_string(x_restored.linfty_norm()));
+    }
+
+    // Indefinite: CG with the Cholesky factor does not converge; the
+    // matrix is factorized at once (LU) and solved to round-off.
+    const unsigned int lagged_before_indefinite = lagged.n_lagged_solves;
     assemble(dh, constraints, 4e4, 1e8, C);
     lagged.set_matrix(C);
     x = 0;
     lagged.solve(x, b);
     const double res = relative_residual(C, x, b);
-    check(res < 1e-10 && lagged.n_lu == 1,
+    check(res < 1e-10 && lagged.n_lu == 1 &&
+            lagged.n_lagged_solves == lagged_before_indefinite,
           "'lagged-direct' falls back to an LU factor for an indefinite "
-          "matrix",
+          "matrix after CG fails",
           std::to_string(res));
   }
   return n_failed_checks() != 0;

@@ -337,9 +337,11 @@ namespace fdas
         if (old == a.end())
           throw InputError(entry,
                            "is not an entry of the checkpoint's scene (a "
-                           "scene with other solids or bodies); resume with "
-                           "the scene of the checkpoint, or start a new run "
-                           "without --resume");
+                           "scene with other solids or bodies, or a "
+                           "checkpoint of an older fdas, which this one "
+                           "cannot resume); resume with the scene of the "
+                           "checkpoint and the fdas that wrote it, or start a "
+                           "new run without --resume");
         if (old->second != value)
           throw InputError(entry,
                            "is '" + value + "' here but '" + old->second +

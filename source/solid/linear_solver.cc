@@ -129,6 +129,10 @@ namespace fdas
         }
       if (the_method == "lagged-direct")
         factor_values = matrix_values(A);
+      // The factor of a restored checkpoint no longer needs its matrix (the
+      // Amesos solver that held it is gone).
+      if (restored_matrix && &A != restored_matrix.get())
+        restored_matrix.reset();
       factor_exists     = true;
       factor_is_current = true;
     }
@@ -291,12 +295,13 @@ namespace fdas
         return;
       // The flags are the archive's; factorize() would set them.
       const bool was_prepared = prepared, was_current = factor_is_current;
-      TrilinosWrappers::SparseMatrix F;
-      F.copy_from(A);
-      set_matrix_values(F, values, "the solid's factorized tangent");
+      auto       F = std::make_unique<TrilinosWrappers::SparseMatrix>();
+      F->copy_from(A);
+      set_matrix_values(*F, values, "the solid's factorized tangent");
       Timer timer;
-      factorize(F);
+      factorize(*F);
       setup_time += timer.wall_time();
+      restored_matrix   = std::move(F);
       prepared          = was_prepared;
       factor_is_current = was_current;
     }

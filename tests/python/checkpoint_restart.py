@@ -15,7 +15,9 @@ ranks:
 On one rank also the coarse jellyfish bell (18 steps), whose indefinite tangents
 take the 'direct' solver's LU path (resumed with LU from the start), and the same
 bell with 'lagged-direct' (the factor of an earlier tangent restored) and a threaded
-assembly; and the bell assembled on two threads is the bell on one, byte for byte.
+assembly; and the bell assembled on two threads is the bell on one, byte for byte. On
+several ranks a coupled run with 'lagged-direct' (a MUMPS factor) resumes and ends
+where the uninterrupted one does, to 1e-6.
 For the coupled scene also:
 - a run killed with SIGKILL in the middle of its second checkpoint (after the data,
   before the swap: FDAS_TEST_KILL_IN_CHECKPOINT=2) resumes from the first one, and ends
@@ -273,6 +275,29 @@ if RANKS == 1:
         for f in ("statistics.txt", os.path.join("checkpoint", "state.bin"))),
           "bell: 'Assembly threads = 2' ends in the state (checkpoint state.bin) and "
           "statistics.txt of one thread, byte for byte")
+
+# On several ranks 'lagged-direct' preconditions with a MUMPS factor (not
+# reproducible bit for bit): a resumed coupled run restores the factor's matrix and
+# ends where the uninterrupted one does, to 1e-6.
+if RANKS > 1:
+    lagged_text = SCENES["coupled"] + override_block("Solid/Solver/Linear solver",
+                                                     "lagged-direct") + override_block(
+        "Solid/Solver/Linear solver tolerance", "1e-10")
+    full_l, cut_l = os.path.join(WORK, "lagged-full"), os.path.join(WORK, "lagged-cut")
+    p1 = run([write_scene("lagged-full", lagged_text, full_l)])
+    p2 = run([write_scene("lagged-cut", lagged_text, cut_l)], {"FDAS_TEST_SIGNAL_AT_STEP": "10"})
+    p3 = run(["--resume", cut_l])
+
+    def last_row(d):
+        rows = [l.split() for l in open(os.path.join(d, "statistics.txt"))
+                if l.strip() and not l.startswith("#")]
+        return [float(v) for v in rows[-1]] if rows else []
+
+    a, b = (last_row(full_l), last_row(cut_l)) if p1.returncode == p3.returncode == 0 else ([], [1])
+    check(p2.returncode == 143 and len(a) == len(b) and all(
+        abs(x - y) <= 1e-6 * max(abs(x), abs(y)) + 1e-12 for x, y in zip(a, b)),
+          "coupled, 'lagged-direct' with MUMPS: the resumed run ends where the uninterrupted "
+          "one does (last statistics row to 1e-6)")
 
 # Killed inside its second checkpoint (step 14): the first one (step 7) remains.
 text = SCENES["coupled"]

@@ -175,6 +175,10 @@ namespace fdas
       bool                  use_cholesky = true, factor_is_cholesky = false;
       dealii::SolverControl direct_control{1, 0, false, false};
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> amesos;
+      // restore(): the matrix of the saved factor's values. MUMPS (through
+      // Amesos) keeps a pointer to the matrix it factorized, so it lives
+      // until the next factorization.
+      std::unique_ptr<dealii::TrilinosWrappers::SparseMatrix> restored_matrix;
       std::unique_ptr<dealii::TrilinosWrappers::PreconditionBase>
         preconditioner;
     };
