@@ -29,6 +29,8 @@
 #include <fdas/solid/sparse_cholesky.h>
 #include <fdas/solid/sparse_lu.h>
 
+#include <functional>
+#include <memory>
 #include <sstream>
 
 #include "tests.h"
@@ -262,35 +264,48 @@ main(int argc, char **argv)
           "'lagged-direct' factorized once, later matrices by CG with that "
           "factor");
 
+    // Saves the state of 'lagged', gives it its next matrix (next()), and
+    // solves with it and with a solver restored from the saved state over C:
+    // the restored solver (its counters) and |x_restored - x_original|.
+    auto restored_solve = [&](const std::function<void()> &next) {
+      std::ostringstream        out;
+      const std::vector<double> values = lagged.factored_values();
+      {
+        OutputArchive ar(out);
+        ar           &lagged;
+      }
+      next();
+      TrilinosWrappers::MPI::Vector x_original(b), x_restored(b);
+      x_original = 0;
+      lagged.solve(x_original, b);
+      auto restored = std::make_unique<Solid::LinearSolver>();
+      restored->set_method("lagged-direct", 1e-8, 10);
+      restored->initialize(modes, MPI_COMM_WORLD);
+      {
+        std::istringstream in(out.str());
+        InputArchive       ar(in);
+        ar               &*restored;
+      }
+      restored->restore(C, values);
+      x_restored = 0;
+      restored->solve(x_restored, b);
+      x_restored -= x_original;
+      return std::make_pair(std::move(restored), x_restored.linfty_norm());
+    };
+
     // A checkpoint of its state, restored into a new solver over a matrix
     // with other values: the next solve is the original's, bit for bit.
-    std::ostringstream  out;
-    std::vector<double> values = lagged.factored_values();
+    check(lagged.factored_values().size() == C.n_nonzero_elements(),
+          "the checkpoint holds the factorized matrix's values");
     {
-      OutputArchive ar(out);
-      ar           &lagged;
+      const auto [restored, difference] = restored_solve([&]() {
+        assemble(dh, constraints, c0 * 0.97, 0, C);
+        lagged.set_matrix(C);
+      });
+      check(difference == 0 && restored->n_lagged_solves == 1,
+            "a restored 'lagged-direct' solves as the original",
+            std::to_string(difference));
     }
-    assemble(dh, constraints, c0 * 0.97, 0, C);
-    lagged.set_matrix(C);
-    TrilinosWrappers::MPI::Vector x_original(b), x_restored(b);
-    x_original = 0;
-    lagged.solve(x_original, b);
-    Solid::LinearSolver restored;
-    restored.set_method("lagged-direct", 1e-8, 10);
-    restored.initialize(modes, MPI_COMM_WORLD);
-    {
-      std::istringstream in(out.str());
-      InputArchive       ar(in);
-      ar                &restored;
-    }
-    restored.restore(C, values);
-    x_restored = 0;
-    restored.solve(x_restored, b);
-    x_restored -= x_original;
-    check(values.size() == C.n_nonzero_elements() &&
-            x_restored.linfty_norm() == 0 && restored.n_lagged_solves == 1,
-          "a restored 'lagged-direct' solves as the original",
-          std::to_string(x_restored.linfty_norm()));
 
     // A larger change (K + 8000 M against the factor of K + 40000 M): CG
     // converges, in more iterations than the limit (16 of at most 20); the
@@ -321,31 +336,12 @@ main(int argc, char **argv)
     // A checkpoint while the factor is the current matrix's (no new matrix
     // since): the restored solver's next solve is exact, as the original's.
     {
-      std::ostringstream  out2;
-      std::vector<double> values2 = lagged.factored_values();
-      {
-        OutputArchive ar(out2);
-        ar           &lagged;
-      }
-      x_original = 0;
-      lagged.solve(x_original, b);
-      Solid::LinearSolver restored2;
-      restored2.set_method("lagged-direct", 1e-8, 10);
-      restored2.initialize(modes, MPI_COMM_WORLD);
-      {
-        std::istringstream in(out2.str());
-        InputArchive       ar(in);
-        ar                &restored2;
-      }
-      restored2.restore(C, values2);
-      x_restored = 0;
-      restored2.solve(x_restored, b);
-      x_restored -= x_original;
-      check(x_restored.linfty_norm() == 0 && restored2.n_exact_solves == 1 &&
-              restored2.n_lagged_solves == 0,
+      const auto [restored, difference] = restored_solve([]() {});
+      check(difference == 0 && restored->n_exact_solves == 1 &&
+              restored->n_lagged_solves == 0,
             "restored with a current factor: the next solve is exact, as "
             "the original's",
-            std::to_string(x_restored.linfty_norm()));
+            std::to_string(difference));
     }
 
     // Indefinite: CG with the Cholesky factor does not converge; the
